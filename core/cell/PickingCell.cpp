@@ -210,6 +210,7 @@ RunReport PickingCell::run() {
     int grasps = 0, converged = 0;
     double cycle_sum = 0;
     double vision_ms = 0;
+    CellTally tally;
 
     auto partPose = [&](const PartArrival& a, double t) {
         return conveyor.carry(a.pose_at_zero, conveyor.travelAt(t));
@@ -252,7 +253,9 @@ RunReport PickingCell::run() {
         const FindResult found = finder.find(frame.image);
         const double travel = encoderTravel(t);
         cv::Mat frame_mask;  // segmented on the first instance that needs a clear-grip test
+        std::vector<int> decided;  // per instance, for the live view
         for (const Instance& inst : found.instances) {
+            decided.push_back(-2);
             const TaughtClass& tc = *taught.at(inst.model);
             const Eigen::Vector2d uv(inst.u, inst.v);
             const double margin = tc.model.radius() + 3;
@@ -272,6 +275,7 @@ RunReport PickingCell::run() {
                     ti.grip = 0;  // the first taught grip, unchecked
                 }
                 ti.tested = true;
+                decided.back() = ti.grip;
             }
             // Scoring only: which real part is this? (the renderer's truth, nearest centroid)
             double best = 8.0;
@@ -285,6 +289,17 @@ RunReport PickingCell::run() {
             if (ti.true_part) part_seen[ti.true_part] = true;
         }
         vision_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - v0).count();
+        if (cfg.on_event) {
+            CellEvent ev;
+            ev.kind = CellEvent::Kind::Image;
+            ev.t_s = t;
+            tally.images = rep.images;
+            ev.tally = tally;
+            ev.image = frame.image;
+            ev.instances = found.instances;
+            ev.grips = std::move(decided);
+            cfg.on_event(ev);
+        }
     };
 
     // Ideal tool pose for a grip on the real part, over the part's symmetric placements.
@@ -396,6 +411,19 @@ RunReport PickingCell::run() {
             if (part == 0) {
                 rep.false_tracks++;
                 ti.outcome = Outcome::GraspFailed;
+                if (cfg.on_event) {
+                    CellEvent ev;
+                    ev.kind = CellEvent::Kind::Grasp;
+                    ev.t_s = t_grasp;
+                    ev.class_name = tr.class_name;
+                    ev.grip = ti.grip;
+                    ev.X_base_tool = X_tool_true;
+                    ev.outcome = "false_track";
+                    tally.grasps = grasps;
+                    tally.images = rep.images;
+                    ev.tally = tally;
+                    cfg.on_event(ev);
+                }
             } else {
                 const PartArrival& a = arrivals[static_cast<size_t>(part - 1)];
                 const double along_t = partAlong(a, t_grasp);
@@ -408,7 +436,8 @@ RunReport PickingCell::run() {
                     grasp_err_sum += err;
                     rep.grasp_error_max_mm = std::max(rep.grasp_error_max_mm, err);
                 }
-                if (part_outcome[part] == Outcome::Pending) {
+                const bool first_grasp = part_outcome[part] == Outcome::Pending;
+                if (first_grasp) {
                     if (cr.collided()) {
                         rep.collisions++;
                         part_outcome[part] = Outcome::Collided;
@@ -420,6 +449,32 @@ RunReport PickingCell::run() {
                     }
                 }
                 ti.outcome = part_outcome[part];
+                if (cfg.on_event) {
+                    CellEvent ev;
+                    ev.kind = CellEvent::Kind::Grasp;
+                    ev.t_s = t_grasp;
+                    ev.part_id = part;
+                    ev.class_name = tr.class_name;
+                    ev.grip = ti.grip;
+                    ev.X_base_tool = X_tool_true;
+                    ev.grasp_error_mm = std::isfinite(err) ? err : -1;
+                    tally.grasps = grasps;
+                    tally.collisions = rep.collisions;
+                    if (!first_grasp) {
+                        ev.outcome = "repeat";  // the part had been dealt with by another track
+                    } else if (part_outcome[part] == Outcome::Collided) {
+                        ev.outcome = "collision";
+                    } else if (part_outcome[part] == Outcome::GraspFailed) {
+                        ev.outcome = "grasp_failed";
+                        tally.grasp_failed++;
+                    } else {
+                        ev.outcome = "picked";
+                        tally.picked++;
+                    }
+                    tally.images = rep.images;
+                    ev.tally = tally;
+                    cfg.on_event(ev);
+                }
             }
             // Depart straight up, then to the class's bin and open.
             const double t_close = t_grasp + cfg.close_time_s;

@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "cell/CellEvent.h"
 #include "cell/InterceptionPlanner.h"
 #include "cell/LookAndMoveServo.h"
 #include "cell/RunReport.h"
@@ -39,6 +40,8 @@ struct PickingCellConfig {
     ServoSettings servo_settings;
     // Called now and then with the share of parts that have gone past the robot (0..1).
     std::function<void(double)> progress;
+    // Called on every image and every grasp, on the thread that runs the cell (a live view).
+    std::function<void(const CellEvent&)> on_event;
 };
 
 class PickingCell {

@@ -8,7 +8,10 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "vision/EdgeExtractor.h"
+#include "vision/CandidateArbiter.h"
+#include "vision/MatchPose.h"
+#include "vision/ModelFootprint.h"
+#include "vision/PoseRefiner.h"
 
 namespace visguide {
 
@@ -50,11 +53,6 @@ struct Level {
     int pad = 0;
 };
 
-struct Pose {
-    double u = 0, v = 0, theta = 0, s = 1;
-    double score = 0;
-};
-
 }  // namespace
 
 struct ObjectFinder::Prepared {
@@ -64,21 +62,7 @@ struct ObjectFinder::Prepared {
     double angle_step = 0, scale_step = 0;
     std::vector<Template> templates;
     std::vector<double> scales;
-    // The part's region in model coordinates, 2 px cells, origin at cell (half, half): for
-    // telling whether two instances claim the same material.
-    cv::Mat footprint;
-    int half = 0;
-    // How far (level-0 px, scale 1) the origin may lie from the part's visible material: per
-    // direction sector the nearest interior sample, the worst sector taken, so a part whose
-    // nearest material is out of view or covered still has its origin inside the search region.
-    double origin_to_material = 0;
-    bool covers(double x, double y) const
-    {
-        const int cx = static_cast<int>(std::floor(x * 0.5 + 0.5)) + half;
-        const int cy = static_cast<int>(std::floor(y * 0.5 + 0.5)) + half;
-        return cx >= 0 && cy >= 0 && cx < footprint.cols && cy < footprint.rows &&
-               footprint.at<uchar>(cy, cx) != 0;
-    }
+    ModelFootprint footprint;
 };
 
 ObjectFinder::ObjectFinder(FinderSettings settings) : settings_(settings)
@@ -111,27 +95,7 @@ void ObjectFinder::addModel(const ShapeModel& model)
     for (double s = 1.0 + p->scale_step; s <= settings_.scale_max + 1e-9; s += p->scale_step)
         p->scales.push_back(s);
 
-    p->half = static_cast<int>(std::ceil(model.radius() * 0.5)) + 2;
-    p->footprint = cv::Mat::zeros(2 * p->half + 1, 2 * p->half + 1, CV_8U);
-    for (const auto& q : model.interiorSamples())
-        p->footprint.at<uchar>(static_cast<int>(std::floor(q.y * 0.5 + 0.5)) + p->half,
-                               static_cast<int>(std::floor(q.x * 0.5 + 0.5)) + p->half) = 255;
-    cv::morphologyEx(p->footprint, p->footprint, cv::MORPH_CLOSE,
-                     cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
-    {
-        constexpr int kSectors = 16;
-        std::vector<double> nearest(kSectors, -1);
-        for (const auto& q : model.interiorSamples()) {
-            const double d = std::hypot(q.x, q.y);
-            double a = std::atan2(q.y, q.x) + CV_PI;
-            const int k = std::min(kSectors - 1, static_cast<int>(a / (2 * CV_PI) * kSectors));
-            if (nearest[static_cast<size_t>(k)] < 0 || d < nearest[static_cast<size_t>(k)])
-                nearest[static_cast<size_t>(k)] = d;
-        }
-        p->origin_to_material = model.interiorSamples().empty() ? model.radius() : 0.0;
-        for (double d : nearest)
-            p->origin_to_material = std::max(p->origin_to_material, d);
-    }
+    p->footprint = ModelFootprint(model);
 
     // Features: the top-level edge points, spread out evenly.
     const auto& pts = model.level(top).points;
@@ -182,7 +146,7 @@ namespace {
 
 // Mean |cos| between model and image gradient directions at level l (nearest pixel), over all
 // model points (points outside the image count as misses).
-double scoreAt(const Level& L, int l, const std::vector<ModelPoint>& pts, const Pose& p)
+double scoreAt(const Level& L, int l, const std::vector<ModelPoint>& pts, const MatchPose& p)
 {
     const double f = 1.0 / (1 << l), off = 0.5 * ((1 << l) - 1);
     const double c = std::cos(p.theta), s = std::sin(p.theta);
@@ -336,14 +300,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         result.per_level_ms[static_cast<size_t>(l)] += msSince(tl);
     };
 
-    struct Found {
-        const Prepared* m;
-        Pose pose;
-        double coverage;
-        double ms;
-        int cls;  // index in result.per_class
-    };
-    std::vector<Found> found;
+    std::vector<Candidate> found;
 
     for (const auto& mp : models_) {
         const Prepared& P = *mp;
@@ -361,7 +318,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         const cv::Mat& fgTop = foregroundAt(top);
         cv::Mat roi;
         {
-            const int rad = static_cast<int>(std::ceil(P.origin_to_material * settings_.scale_max /
+            const int rad = static_cast<int>(std::ceil(P.footprint.originToMaterial() * settings_.scale_max /
                                                        (1 << top))) + 2;
             cv::dilate(fgTop, roi, cv::getStructuringElement(cv::MORPH_ELLIPSE,
                                                              {2 * rad + 1, 2 * rad + 1}));
@@ -415,7 +372,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
             }
         }
         // Local maxima above the coarse threshold.
-        std::vector<Pose> cands;
+        std::vector<MatchPose> cands;
         const ushort thr = static_cast<ushort>(settings_.coarse_score * 1000);
         const double f0 = static_cast<double>(1 << top), off = 0.5 * (f0 - 1);
         for (int y = 0; y < H; ++y)
@@ -437,7 +394,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                 if (!isMax)
                     continue;
                 const Template& t = P.templates[best.at<ushort>(y, x) ? bestT.at<ushort>(y, x) : 0];
-                Pose p;
+                MatchPose p;
                 p.u = x * f0 + off;
                 p.v = y * f0 + off;
                 p.theta = t.angle_rad;
@@ -445,7 +402,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                 p.score = v / 1000.0;
                 cands.push_back(p);
             }
-        std::sort(cands.begin(), cands.end(), [](const Pose& a, const Pose& b) { return a.score > b.score; });
+        std::sort(cands.begin(), cands.end(), [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
         if (static_cast<int>(cands.size()) > settings_.max_candidates_per_class)
             cands.resize(static_cast<size_t>(settings_.max_candidates_per_class));
         timing.candidates = static_cast<int>(cands.size());
@@ -468,7 +425,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                     bool improved = false;
                     for (int d = 0; d < 4; ++d) {
                         for (int sgn : {-1, 1}) {
-                            Pose q = c;
+                            MatchPose q = c;
                             if (d == 0) q.u += sgn * stepPos;
                             if (d == 1) q.v += sgn * stepPos;
                             if (d == 2) { if (round) continue; q.theta += sgn * stepA; }
@@ -492,8 +449,8 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                 }
             }
             // Drop weak candidates and duplicates that converged onto one part.
-            std::sort(cands.begin(), cands.end(), [](const Pose& a, const Pose& b) { return a.score > b.score; });
-            std::vector<Pose> kept;
+            std::sort(cands.begin(), cands.end(), [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
+            std::vector<MatchPose> kept;
             for (const auto& c : cands) {
                 if (c.score < (l == top ? settings_.track_score_top : settings_.track_score))
                     continue;
@@ -510,154 +467,45 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         }
 
         for (const auto& c : cands)
-            found.push_back({&P, c, 0.0, 0.0, static_cast<int>(result.per_class.size())});
+            found.push_back({&P.model, &P.footprint, c, 0.0, 0.0, static_cast<int>(result.per_class.size())});
         result.per_class.push_back(timing);
     }
 
     // Verification against the mask at the level-1 pose, then NMS across classes, both before
     // the full-resolution refinement, which then runs on real parts only.
     const auto tv = Clock::now();
-    auto verify = [&](const Found& fd) {
-        const ShapeModel& M = fd.m->model;
-        const double c = std::cos(fd.pose.theta), s = std::sin(fd.pose.theta);
-        auto onMaterial = [&](const cv::Point2f& q, bool& inside) {
-            const double x = fd.pose.s * (c * q.x - s * q.y) + fd.pose.u;
-            const double y = fd.pose.s * (s * q.x + c * q.y) + fd.pose.v;
-            const int xi = static_cast<int>(std::floor((x - 0.5) * 0.5 + 0.5));
-            const int yi = static_cast<int>(std::floor((y - 0.5) * 0.5 + 0.5));
-            inside = xi >= 0 && yi >= 0 && xi < seg.mask.cols && yi < seg.mask.rows;
-            return inside && seg.mask.at<uchar>(yi, xi) != 0;
-        };
-        int n = 0, belt = 0;
-        for (const auto& q : M.interiorSamples()) {
-            bool inside = false;
-            const bool mat = onMaterial(q, inside);
-            if (inside) {
-                ++n;
-                belt += mat ? 0 : 1;
-            }
-        }
-        if (n > 0 && belt > settings_.max_belt_fraction * n)
-            return false;
-        int nh = 0, filled = 0;
-        for (const auto& q : M.holeSamples()) {
-            bool inside = false;
-            const bool mat = onMaterial(q, inside);
-            if (inside) {
-                ++nh;
-                filled += mat ? 1 : 0;
-            }
-        }
-        return !(nh > 0 && filled > settings_.max_filled_holes * nh);
-    };
-    // A weaker instance whose material is largely claimed by a stronger one is the same part
-    // seen again (shifted by a hole pitch, or another class fitting a piece of it).
-    auto sameMaterial = [](const Found& fd, const Found& a) {
-        const double c = std::cos(fd.pose.theta), s = std::sin(fd.pose.theta);
-        const double ca = std::cos(a.pose.theta), sa = std::sin(a.pose.theta);
-        int inside = 0, n = 0;
-        for (const auto& q : fd.m->model.interiorSamples()) {
-            const double x = fd.pose.s * (c * q.x - s * q.y) + fd.pose.u - a.pose.u;
-            const double y = fd.pose.s * (s * q.x + c * q.y) + fd.pose.v - a.pose.v;
-            ++n;
-            inside += a.m->covers((ca * x + sa * y) / a.pose.s, (-sa * x + ca * y) / a.pose.s) ? 1 : 0;
-        }
-        return n > 0 && inside > 0.3 * n;
-    };
-    auto suppress = [&](std::vector<Found> in) {
-        std::sort(in.begin(), in.end(), [](const Found& a, const Found& b) { return a.pose.score > b.pose.score; });
-        std::vector<Found> out;
-        for (const auto& fd : in) {
-            bool dup = false;
-            for (const auto& a : out)
-                dup = dup || sameMaterial(fd, a);
-            if (!dup)
-                out.push_back(fd);
-        }
-        return out;
-    };
-    std::vector<Found> verified;
+    const CandidateArbiter arbiter(seg.mask, settings_.max_belt_fraction, settings_.max_filled_holes);
+    std::vector<Candidate> verified;
     for (const auto& fd : found)
-        if (verify(fd))
+        if (arbiter.verify(fd))
             verified.push_back(fd);
-    verified = suppress(std::move(verified));
+    verified = arbiter.suppress(std::move(verified));
     result.per_level_ms[1] += msSince(tv);
 
-    // Full resolution: least squares (Gauss-Newton, Tukey weights) on edge positions found
-    // along each model point's normal; a sparse point set first, all points to finish.
-    const float minSlope = static_cast<float>(std::max(2.0, 0.1 * contrast));
-    std::vector<Found> refined;
+    // Full resolution: least squares on the image edges (PoseRefiner), real parts only.
+    RefineSettings rs;
+    rs.scale_min = settings_.scale_min;
+    rs.scale_max = settings_.scale_max;
+    rs.min_slope = static_cast<float>(std::max(2.0, 0.1 * contrast));
+    std::vector<Candidate> refined;
     for (auto fd : verified) {
         const auto ti = Clock::now();
-        const ShapeModel& M = fd.m->model;
-        const bool round = M.isRound();
-        const auto& pts0 = M.level(0).points;
-        const float sign = static_cast<float>(M.polarity() * seg.polarity);
-        Pose& c = fd.pose;
-        double range = 3.0;
-        double matched = 0, inView = 0;
-        for (int it = 0; it < 9; ++it) {
-            const size_t stride = it < 3 ? 4 : 1;
-            const double cth = std::cos(c.theta), sth = std::sin(c.theta);
-            cv::Matx44d A = cv::Matx44d::zeros();
-            cv::Vec4d bvec(0, 0, 0, 0);
-            matched = 0;
-            inView = 0;
-            const double tukey = std::max(0.5, range * 0.5);
-            for (size_t i = 0; i < pts0.size(); i += stride) {
-                const ModelPoint& q = pts0[i];
-                const double mx = c.s * (cth * q.x - sth * q.y), my = c.s * (sth * q.x + cth * q.y);
-                const cv::Point2f p(static_cast<float>(mx + c.u), static_cast<float>(my + c.v));
-                if (p.x < 1 || p.y < 1 || p.x > grey.cols - 2 || p.y > grey.rows - 2)
-                    continue;
-                inView += 1;
-                const cv::Point2f n(static_cast<float>(cth * q.nx - sth * q.ny),
-                                    static_cast<float>(sth * q.nx + cth * q.ny));
-                float t = 0, slope = 0;
-                if (!EdgeExtractor::searchAlong(grey, p, n, static_cast<float>(range), sign, minSlope, t, slope))
-                    continue;
-                if (std::abs(t) <= 1.0)
-                    matched += 1;
-                if (std::abs(t) >= tukey)
-                    continue;
-                const double w0 = std::pow(1 - (t / tukey) * (t / tukey), 2);
-                // Residual along the normal: n . (p(pose + d) - e) with e = p + t n.
-                const double J[4] = {n.x, n.y, n.x * (-my) + n.y * mx, n.x * (mx / c.s) + n.y * (my / c.s)};
-                for (int r = 0; r < 4; ++r) {
-                    bvec[r] += w0 * J[r] * t;
-                    for (int k = 0; k < 4; ++k)
-                        A(r, k) += w0 * J[r] * J[k];
-                }
-            }
-            if (round)
-                A(2, 2) += 1e9;  // a round part has no angle to fit
-            for (int r = 0; r < 4; ++r)
-                A(r, r) += 1e-6;
-            cv::Vec4d d;
-            if (!cv::solve(A, bvec, d, cv::DECOMP_CHOLESKY))
-                break;
-            c.u += d[0];
-            c.v += d[1];
-            c.theta += d[2];
-            c.s = std::clamp(c.s + d[3], settings_.scale_min - 0.02, settings_.scale_max + 0.02);
-            range = std::max(1.5, range * 0.7);
-            if (stride == 1 && it >= 4 && std::abs(d[0]) + std::abs(d[1]) < 2e-4 && std::abs(d[2]) < 2e-6)
-                break;
-        }
-        c.score = matched / static_cast<double>(pts0.size());
-        fd.coverage = inView / static_cast<double>(pts0.size());
+        rs.sign = static_cast<float>(fd.model->polarity() * seg.polarity);
+        const RefineResult r = PoseRefiner::refine(grey, *fd.model, fd.pose, rs);
+        fd.pose = r.pose;
+        fd.coverage = r.coverage;
         fd.ms = msSince(ti);
         result.per_class[static_cast<size_t>(fd.cls)].track_ms += fd.ms;
         result.per_level_ms[0] += fd.ms;
-        if (c.score >= settings_.min_score)
+        if (fd.pose.score >= settings_.min_score)
             refined.push_back(fd);
     }
 
     const auto tn = Clock::now();
     std::map<std::string, int> counts;
-    for (const auto& fd : suppress(std::move(refined))) {
+    for (const auto& fd : arbiter.suppress(std::move(refined))) {
         Instance inst;
-        const ShapeModel& M = fd.m->model;
+        const ShapeModel& M = *fd.model;
         inst.model = M.name();
         inst.score = std::min(1.0, fd.pose.score);
         inst.u = fd.pose.u;

@@ -47,6 +47,36 @@ private slots:
         QCOMPARE(again.grasp_error_max_mm, r.grasp_error_max_mm);
     }
 
+    void liveEvents_reportEveryImageAndGrasp_withTalliesMatchingTheReport() {
+        PickingCellConfig cfg;
+        cfg.parts = 20;
+        cfg.seed = 5;
+        cfg.touching_share = 0.3;
+        int image_events = 0, grasp_events = 0, picked_events = 0, instances = 0;
+        CellTally last;
+        cfg.on_event = [&](const CellEvent& ev) {
+            if (ev.kind == CellEvent::Kind::Image) {
+                ++image_events;
+                QVERIFY(!ev.image.empty());
+                QCOMPARE(ev.grips.size(), ev.instances.size());
+                instances += static_cast<int>(ev.instances.size());
+            } else {
+                ++grasp_events;
+                picked_events += ev.outcome == "picked" ? 1 : 0;
+                QVERIFY(!ev.outcome.empty());
+            }
+            QVERIFY(ev.tally.picked >= last.picked && ev.tally.images >= last.images);
+            last = ev.tally;
+        };
+        const RunReport r = PickingCell(sampleCell(), cfg).run();
+        QVERIFY(image_events > 0 && image_events <= r.images);
+        QVERIFY(instances > 0);
+        QVERIFY(grasp_events >= r.picked);
+        QCOMPARE(picked_events, r.picked);
+        QCOMPARE(last.picked, r.picked);
+        QCOMPARE(last.collisions, r.collisions);
+    }
+
     void shortRun_withoutClearGrip_touchingPartsCollide() {
         PickingCellConfig cfg;
         cfg.parts = 30;

@@ -1,0 +1,83 @@
+#include "vision/CandidateArbiter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace visguide {
+
+namespace {
+
+// A weaker instance whose material is largely claimed by a stronger one is the same part seen
+// again (shifted by a hole pitch, or another class fitting a piece of it).
+bool sameMaterial(const Candidate& fd, const Candidate& a)
+{
+    const double c = std::cos(fd.pose.theta), s = std::sin(fd.pose.theta);
+    const double ca = std::cos(a.pose.theta), sa = std::sin(a.pose.theta);
+    int inside = 0, n = 0;
+    for (const auto& q : fd.model->interiorSamples()) {
+        const double x = fd.pose.s * (c * q.x - s * q.y) + fd.pose.u - a.pose.u;
+        const double y = fd.pose.s * (s * q.x + c * q.y) + fd.pose.v - a.pose.v;
+        ++n;
+        inside += a.footprint->covers((ca * x + sa * y) / a.pose.s, (-sa * x + ca * y) / a.pose.s) ? 1 : 0;
+    }
+    return n > 0 && inside > 0.3 * n;
+}
+
+}  // namespace
+
+CandidateArbiter::CandidateArbiter(cv::Mat mask_level1, double max_belt_fraction, double max_filled_holes)
+    : mask_(std::move(mask_level1)), max_belt_fraction_(max_belt_fraction), max_filled_holes_(max_filled_holes)
+{
+}
+
+bool CandidateArbiter::verify(const Candidate& fd) const
+{
+    const ShapeModel& M = *fd.model;
+    const double c = std::cos(fd.pose.theta), s = std::sin(fd.pose.theta);
+    auto onMaterial = [&](const cv::Point2f& q, bool& inside) {
+        const double x = fd.pose.s * (c * q.x - s * q.y) + fd.pose.u;
+        const double y = fd.pose.s * (s * q.x + c * q.y) + fd.pose.v;
+        const int xi = static_cast<int>(std::floor((x - 0.5) * 0.5 + 0.5));
+        const int yi = static_cast<int>(std::floor((y - 0.5) * 0.5 + 0.5));
+        inside = xi >= 0 && yi >= 0 && xi < mask_.cols && yi < mask_.rows;
+        return inside && mask_.at<uchar>(yi, xi) != 0;
+    };
+    int n = 0, belt = 0;
+    for (const auto& q : M.interiorSamples()) {
+        bool inside = false;
+        const bool mat = onMaterial(q, inside);
+        if (inside) {
+            ++n;
+            belt += mat ? 0 : 1;
+        }
+    }
+    if (n > 0 && belt > max_belt_fraction_ * n)
+        return false;
+    int nh = 0, filled = 0;
+    for (const auto& q : M.holeSamples()) {
+        bool inside = false;
+        const bool mat = onMaterial(q, inside);
+        if (inside) {
+            ++nh;
+            filled += mat ? 1 : 0;
+        }
+    }
+    return !(nh > 0 && filled > max_filled_holes_ * nh);
+}
+
+std::vector<Candidate> CandidateArbiter::suppress(std::vector<Candidate> in) const
+{
+    std::sort(in.begin(), in.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.pose.score > b.pose.score; });
+    std::vector<Candidate> out;
+    for (const auto& fd : in) {
+        bool dup = false;
+        for (const auto& a : out)
+            dup = dup || sameMaterial(fd, a);
+        if (!dup)
+            out.push_back(fd);
+    }
+    return out;
+}
+
+}  // namespace visguide
