@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/CandidateArbiter.h"
+#include "vision/CoarseSearch.h"
 #include "vision/MatchPose.h"
 #include "vision/ModelFootprint.h"
 #include "vision/PoseRefiner.h"
@@ -23,34 +24,11 @@ double msSince(Clock::time_point t0)
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-constexpr int kBins = 8;  // orientation bins over 180 degrees (polarity-invariant)
-
-struct Feature {
-    int dx, dy;
-    int bin;
-};
-
-struct Template {
-    double angle_rad = 0, scale = 1;
-    std::vector<Feature> features;
-};
-
-int binOf(double nx, double ny)
-{
-    double a = std::atan2(ny, nx);
-    if (a < 0)
-        a += CV_PI;
-    if (a >= CV_PI)
-        a -= CV_PI;
-    return std::min(kBins - 1, static_cast<int>(a / CV_PI * kBins));
-}
-
 // Per-level image data.
 struct Level {
     cv::Mat grey;
     cv::Mat nx, ny;  // unit gradient, zero where weak (CV_32F)
-    std::vector<cv::Mat> response;  // kBins CV_8U maps, padded by `pad`
-    int pad = 0;
+    SpreadResponse response;  // at top levels only
 };
 
 }  // namespace
@@ -60,8 +38,8 @@ struct ObjectFinder::Prepared {
     int top = 0;            // pyramid level of the exhaustive search
     double top_radius = 0;  // model radius there, px
     double angle_step = 0, scale_step = 0;
-    std::vector<Template> templates;
     std::vector<double> scales;
+    CoarseSearch coarse;
     ModelFootprint footprint;
 };
 
@@ -97,43 +75,10 @@ void ObjectFinder::addModel(const ShapeModel& model)
 
     p->footprint = ModelFootprint(model);
 
-    // Features: the top-level edge points, spread out evenly.
-    const auto& pts = model.level(top).points;
-    std::vector<ModelPoint> chosen;
-    const double f = 1.0 / (1 << top);
-    const double minDist = std::max(1.0, pts.size() / 64.0) / f;
-    for (size_t k = 0; k < pts.size(); ++k) {
-        const ModelPoint& q = pts[(k * 7919) % pts.size()];
-        bool ok = true;
-        for (const auto& c : chosen)
-            if (std::hypot(c.x - q.x, c.y - q.y) < minDist) {
-                ok = false;
-                break;
-            }
-        if (ok)
-            chosen.push_back(q);
-    }
     const double modulus = model.angleModulusDeg() * CV_PI / 180;
     const int nAngles = model.isRound() ? 1 : std::max(1, static_cast<int>(std::ceil(modulus / p->angle_step)));
     p->angle_step = model.isRound() ? 0 : modulus / nAngles;
-    for (int a = 0; a < nAngles; ++a)
-        for (double s : p->scales) {
-            Template t;
-            t.angle_rad = a * p->angle_step;
-            t.scale = s;
-            const double c = std::cos(t.angle_rad), sn = std::sin(t.angle_rad);
-            for (const auto& q : chosen) {
-                const double x = s * (c * q.x - sn * q.y) * f, y = s * (sn * q.x + c * q.y) * f;
-                Feature ft{static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)),
-                           binOf(c * q.nx - sn * q.ny, sn * q.nx + c * q.ny)};
-                bool dup = false;
-                for (const auto& o : t.features)
-                    dup = dup || (o.dx == ft.dx && o.dy == ft.dy && o.bin == ft.bin);
-                if (!dup)
-                    t.features.push_back(ft);
-            }
-            p->templates.push_back(std::move(t));
-        }
+    p->coarse = CoarseSearch(model, top, p->angle_step, nAngles, p->scales);
     for (auto& m : models_)
         if (m->model.name() == model.name()) {
             m = std::move(p);
@@ -250,53 +195,17 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         return fgCache.emplace(l, std::move(fg)).first->second;
     };
 
-    // Response maps at each top level in use.
-    auto ensureResponse = [&](int l, int pad) {
+    // Response maps at each top level in use, padded for the farthest-reaching model there.
+    auto ensureResponse = [&](int l) {
         Level& L = levels[static_cast<size_t>(l)];
-        if (!L.response.empty() && L.pad >= pad)
+        if (!L.response.empty())
             return;
         const auto tl = Clock::now();
-        cv::Mat bits(L.grey.size(), CV_8U, cv::Scalar(0));
-        for (int y = 0; y < bits.rows; ++y) {
-            const float* px = L.nx.ptr<float>(y);
-            const float* py = L.ny.ptr<float>(y);
-            uchar* b = bits.ptr<uchar>(y);
-            for (int x = 0; x < bits.cols; ++x)
-                if (px[x] != 0 || py[x] != 0)
-                    b[x] = static_cast<uchar>(1u << binOf(px[x], py[x]));
-        }
-        // Spreading (LINE-MOD): each pixel holds the OR of the orientations in its 3x3.
-        cv::Mat spread = cv::Mat::zeros(bits.size(), CV_8U);
-        {
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    cv::Mat shifted = cv::Mat::zeros(bits.size(), CV_8U);
-                    const cv::Rect src(std::max(0, dx), std::max(0, dy), bits.cols - std::abs(dx),
-                                       bits.rows - std::abs(dy));
-                    const cv::Rect dst(std::max(0, -dx), std::max(0, -dy), src.width, src.height);
-                    bits(src).copyTo(shifted(dst));
-                    spread |= shifted;
-                }
-        }
-        static const int w[5] = {4, 3, 1, 0, 0};
-        L.pad = pad;
-        L.response.assign(kBins, cv::Mat());
-        for (int o = 0; o < kBins; ++o) {
-            cv::Mat lut(1, 256, CV_8U);
-            for (int m = 0; m < 256; ++m) {
-                int best = 0;
-                for (int b = 0; b < kBins; ++b)
-                    if (m & (1 << b)) {
-                        const int d = std::min(std::abs(o - b), kBins - std::abs(o - b));
-                        best = std::max(best, w[d]);
-                    }
-                lut.at<uchar>(m) = static_cast<uchar>(best);
-            }
-            cv::Mat r;
-            cv::LUT(spread, lut, r);
-            cv::copyMakeBorder(r, L.response[static_cast<size_t>(o)], pad, pad, pad, pad,
-                               cv::BORDER_CONSTANT, 0);
-        }
+        int pad = 0;
+        for (const auto& m : models_)
+            if (m->top == l)
+                pad = std::max(pad, m->coarse.reach() + 1);
+        L.response = SpreadResponse(L.nx, L.ny, pad);
         result.per_level_ms[static_cast<size_t>(l)] += msSince(tl);
     };
 
@@ -309,9 +218,8 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         timing.model = M.name();
         const auto tc = Clock::now();
         const int top = P.top;
-        ensureResponse(top, static_cast<int>(std::ceil(P.top_radius * settings_.scale_max)) + 2);
+        ensureResponse(top);
         const Level& T = levels[static_cast<size_t>(top)];
-        const int W = T.grey.cols, H = T.grey.rows, pad = T.pad;
         // Search region: positions that can hold this model's origin, i.e. the foreground
         // dilated by the origin's distance to material (+2 top-level px for the pixel grid and
         // the spread). Template sums are skipped elsewhere.
@@ -323,85 +231,8 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
             cv::dilate(fgTop, roi, cv::getStructuringElement(cv::MORPH_ELLIPSE,
                                                              {2 * rad + 1, 2 * rad + 1}));
         }
-        std::vector<std::vector<std::pair<int, int>>> spans(static_cast<size_t>(H));
-        for (int y = 0; y < H; ++y) {
-            const uchar* m = roi.ptr<uchar>(y);
-            for (int x = 0; x < W;) {
-                if (!m[x]) {
-                    ++x;
-                    continue;
-                }
-                const int x0 = x;
-                while (x < W && m[x])
-                    ++x;
-                spans[static_cast<size_t>(y)].push_back({x0, x});
-            }
-        }
-        cv::Mat best(H, W, CV_16U, cv::Scalar(0)), bestT(H, W, CV_16U, cv::Scalar(0));
-        cv::Mat acc(H, W, CV_16U);
-        int maxFeatures = 1;
-        for (size_t ti = 0; ti < P.templates.size(); ++ti) {
-            const Template& t = P.templates[ti];
-            acc.setTo(0);
-            for (const auto& f : t.features) {
-                const cv::Mat& R = T.response[static_cast<size_t>(f.bin)];
-                for (int y = 0; y < H; ++y) {
-                    const uchar* r = R.ptr<uchar>(y + pad + f.dy) + pad + f.dx;
-                    ushort* a = acc.ptr<ushort>(y);
-                    for (const auto& sp : spans[static_cast<size_t>(y)])
-                        for (int x = sp.first; x < sp.second; ++x)
-                            a[x] = static_cast<ushort>(a[x] + r[x]);
-                }
-            }
-            // Normalise to a common scale (per mille of the template maximum).
-            const int nf = static_cast<int>(t.features.size());
-            maxFeatures = std::max(maxFeatures, nf);
-            const int k = (1000 << 8) / (4 * nf);
-            for (int y = 0; y < H; ++y) {
-                ushort* a = acc.ptr<ushort>(y);
-                ushort* b = best.ptr<ushort>(y);
-                ushort* bt = bestT.ptr<ushort>(y);
-                for (const auto& sp : spans[static_cast<size_t>(y)])
-                    for (int x = sp.first; x < sp.second; ++x) {
-                        const ushort v = static_cast<ushort>((a[x] * k) >> 8);
-                        if (v > b[x]) {
-                            b[x] = v;
-                            bt[x] = static_cast<ushort>(ti);
-                        }
-                    }
-            }
-        }
-        // Local maxima above the coarse threshold.
-        std::vector<MatchPose> cands;
-        const ushort thr = static_cast<ushort>(settings_.coarse_score * 1000);
-        const double f0 = static_cast<double>(1 << top), off = 0.5 * (f0 - 1);
-        for (int y = 0; y < H; ++y)
-            for (int x = 0; x < W; ++x) {
-                const ushort v = best.at<ushort>(y, x);
-                if (v < thr)
-                    continue;
-                bool isMax = true;
-                for (int dy = -1; dy <= 1 && isMax; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int xx = x + dx, yy = y + dy;
-                        if ((dx || dy) && xx >= 0 && yy >= 0 && xx < W && yy < H &&
-                            (best.at<ushort>(yy, xx) > v ||
-                             (best.at<ushort>(yy, xx) == v && (dy < 0 || (dy == 0 && dx < 0))))) {
-                            isMax = false;
-                            break;
-                        }
-                    }
-                if (!isMax)
-                    continue;
-                const Template& t = P.templates[best.at<ushort>(y, x) ? bestT.at<ushort>(y, x) : 0];
-                MatchPose p;
-                p.u = x * f0 + off;
-                p.v = y * f0 + off;
-                p.theta = t.angle_rad;
-                p.s = t.scale;
-                p.score = v / 1000.0;
-                cands.push_back(p);
-            }
+        std::vector<MatchPose> cands = P.coarse.search(T.response, roi, settings_.coarse_score,
+                                                         settings_.max_candidates_per_class);
         std::sort(cands.begin(), cands.end(), [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
         if (static_cast<int>(cands.size()) > settings_.max_candidates_per_class)
             cands.resize(static_cast<size_t>(settings_.max_candidates_per_class));
