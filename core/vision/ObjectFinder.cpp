@@ -27,9 +27,26 @@ double msSince(Clock::time_point t0)
 // Per-level image data.
 struct Level {
     cv::Mat grey;
-    cv::Mat nx, ny;  // unit gradient, zero where weak (CV_32F)
+    cv::Mat grad;    // unit gradient (CV_32FC2: nx, ny), zero where weak
     SpreadResponse response;  // at top levels only
 };
+
+// A level's model edge points as arrays (floats, level-0 model coordinates), for scoreAt.
+struct TrackPoints {
+    std::vector<float> x, y, nx, ny;
+};
+
+TrackPoints trackPointsOf(const std::vector<ModelPoint>& pts)
+{
+    TrackPoints t;
+    for (const auto& q : pts) {
+        t.x.push_back(q.x);
+        t.y.push_back(q.y);
+        t.nx.push_back(q.nx);
+        t.ny.push_back(q.ny);
+    }
+    return t;
+}
 
 }  // namespace
 
@@ -40,6 +57,7 @@ struct ObjectFinder::Prepared {
     double angle_step = 0, scale_step = 0;
     std::vector<double> scales;
     CoarseSearch coarse;
+    std::vector<TrackPoints> track_points;  // per level
     ModelFootprint footprint;
 };
 
@@ -79,6 +97,8 @@ void ObjectFinder::addModel(const ShapeModel& model)
     const int nAngles = model.isRound() ? 1 : std::max(1, static_cast<int>(std::ceil(modulus / p->angle_step)));
     p->angle_step = model.isRound() ? 0 : modulus / nAngles;
     p->coarse = CoarseSearch(model, top, p->angle_step, nAngles, p->scales);
+    for (int l = 0; l < model.levels(); ++l)
+        p->track_points.push_back(trackPointsOf(model.level(l).points));
     for (auto& m : models_)
         if (m->model.name() == model.name()) {
             m = std::move(p);
@@ -91,23 +111,31 @@ namespace {
 
 // Mean |cos| between model and image gradient directions at level l (nearest pixel), over all
 // model points (points outside the image count as misses).
-double scoreAt(const Level& L, int l, const std::vector<ModelPoint>& pts, const MatchPose& p)
+double scoreAt(const Level& L, int l, const TrackPoints& pts, const MatchPose& p)
 {
     const double f = 1.0 / (1 << l), off = 0.5 * ((1 << l) - 1);
-    const double c = std::cos(p.theta), s = std::sin(p.theta);
-    const double a = p.s * c * f, b = p.s * s * f;
-    const double tx = (p.u - off) * f + 0.5, ty = (p.v - off) * f + 0.5;
-    const int W = L.nx.cols, H = L.nx.rows;
+    const float c = static_cast<float>(std::cos(p.theta)), s = static_cast<float>(std::sin(p.theta));
+    const float a = static_cast<float>(p.s * f) * c, b = static_cast<float>(p.s * f) * s;
+    // +kShift so that truncation is floor for every position that can be in the image.
+    constexpr float kShift = 4096;
+    const float tx = static_cast<float>((p.u - off) * f + 0.5) + kShift;
+    const float ty = static_cast<float>((p.v - off) * f + 0.5) + kShift;
+    const unsigned W = static_cast<unsigned>(L.grad.cols), H = static_cast<unsigned>(L.grad.rows);
+    const float* grad = L.grad.ptr<float>();
+    const size_t stride = L.grad.step1();
+    const size_t n = pts.x.size();
     double sum = 0;
-    for (const auto& q : pts) {
-        const int x = static_cast<int>(std::floor(a * q.x - b * q.y + tx));
-        const int y = static_cast<int>(std::floor(b * q.x + a * q.y + ty));
-        if (x < 0 || y < 0 || x >= W || y >= H)
+    for (size_t k = 0; k < n; ++k) {
+        const float qx = pts.x[k], qy = pts.y[k];
+        const unsigned x = static_cast<unsigned>(static_cast<int>(a * qx - b * qy + tx) - static_cast<int>(kShift));
+        const unsigned y = static_cast<unsigned>(static_cast<int>(b * qx + a * qy + ty) - static_cast<int>(kShift));
+        if (x >= W || y >= H)
             continue;
-        const float gx = L.nx.at<float>(y, x), gy = L.ny.at<float>(y, x);
-        sum += std::fabs(gx * (c * q.nx - s * q.ny) + gy * (s * q.nx + c * q.ny));
+        const float* g = grad + y * stride + 2 * x;
+        const float qnx = pts.nx[k], qny = pts.ny[k];
+        sum += std::fabs(g[0] * (c * qnx - s * qny) + g[1] * (s * qnx + c * qny));
     }
-    return sum / static_cast<double>(pts.size());
+    return sum / static_cast<double>(n);
 }
 
 double wrapAngle(double a, double modulus)
@@ -154,16 +182,25 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
     for (size_t l = 1; l < levels.size(); ++l) {
         const auto tl = Clock::now();
         Level& L = levels[l];
-        cv::Mat gx, gy, mag;
-        cv::Sobel(L.grey, gx, CV_32F, 1, 0, 3, 0.125);
-        cv::Sobel(L.grey, gy, CV_32F, 0, 1, 3, 0.125);
-        cv::magnitude(gx, gy, mag);
-        cv::Mat strong = mag > gradThr;
-        cv::Mat inv = 1.0f / cv::max(mag, 1e-6f);
-        cv::multiply(gx, inv, L.nx);
-        cv::multiply(gy, inv, L.ny);
-        L.nx.setTo(0, ~strong);
-        L.ny.setTo(0, ~strong);
+        // 16-bit Sobel (the float one scaled by 1/8 gave the same directions, slower); one pass
+        // for the threshold and the normalisation.
+        cv::Mat gx, gy;
+        cv::Sobel(L.grey, gx, CV_16S, 1, 0, 3);
+        cv::Sobel(L.grey, gy, CV_16S, 0, 1, 3);
+        const float minSquared = static_cast<float>(64.0 * gradThr * gradThr);
+        L.grad.create(L.grey.size(), CV_32FC2);
+        for (int y = 0; y < L.grey.rows; ++y) {
+            const short* dx = gx.ptr<short>(y);
+            const short* dy = gy.ptr<short>(y);
+            float* g = L.grad.ptr<float>(y);
+            for (int x = 0; x < L.grey.cols; ++x) {
+                const float fx = dx[x], fy = dy[x];
+                const float m2 = fx * fx + fy * fy;
+                const float inv = m2 > minSquared ? 1.0f / std::sqrt(m2) : 0.0f;
+                g[2 * x] = fx * inv;
+                g[2 * x + 1] = fy * inv;
+            }
+        }
         result.per_level_ms[l] += msSince(tl);
     }
     result.prepare_ms = msSince(t0);
@@ -205,7 +242,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         for (const auto& m : models_)
             if (m->top == l)
                 pad = std::max(pad, m->coarse.reach() + 1);
-        L.response = SpreadResponse(L.nx, L.ny, pad);
+        L.response = SpreadResponse(L.grad, pad);
         result.per_level_ms[static_cast<size_t>(l)] += msSince(tl);
     };
 
@@ -247,7 +284,7 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         for (int l = top; l >= 1; --l) {
             const auto tl = Clock::now();
             const Level& L = levels[static_cast<size_t>(l)];
-            const auto& pts = M.level(std::min(l, M.levels() - 1)).points;
+            const TrackPoints& pts = P.track_points[static_cast<size_t>(std::min(l, M.levels() - 1))];
             const double r = M.radius() / (1 << l);
             for (auto& c : cands) {
                 double stepPos = 2.0 * (1 << l), stepA = round ? 0 : 2.0 / r, stepS = 2.0 / r;

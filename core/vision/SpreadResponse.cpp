@@ -59,18 +59,17 @@ std::vector<cv::Mat> similarityLuts()
 
 }  // namespace
 
-SpreadResponse::SpreadResponse(const cv::Mat& nx, const cv::Mat& ny, int pad)
-    : pad_(pad), width_(nx.cols), height_(nx.rows)
+SpreadResponse::SpreadResponse(const cv::Mat& gradient, int pad)
+    : pad_(pad), width_(gradient.cols), height_(gradient.rows)
 {
-    CV_Assert(nx.type() == CV_32F && ny.type() == CV_32F && nx.size() == ny.size() && pad >= 0);
-    cv::Mat bits(nx.size(), CV_8U, cv::Scalar(0));
+    CV_Assert(gradient.type() == CV_32FC2 && pad >= 0);
+    cv::Mat bits(gradient.size(), CV_8U, cv::Scalar(0));
     for (int y = 0; y < bits.rows; ++y) {
-        const float* px = nx.ptr<float>(y);
-        const float* py = ny.ptr<float>(y);
+        const float* g = gradient.ptr<float>(y);
         uchar* b = bits.ptr<uchar>(y);
         for (int x = 0; x < bits.cols; ++x)
-            if (px[x] != 0 || py[x] != 0)
-                b[x] = static_cast<uchar>(1u << binOf(px[x], py[x]));
+            if (g[2 * x] != 0 || g[2 * x + 1] != 0)
+                b[x] = static_cast<uchar>(1u << binOf(g[2 * x], g[2 * x + 1]));
     }
     static const std::vector<cv::Mat> luts = similarityLuts();
 

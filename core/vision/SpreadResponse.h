@@ -28,9 +28,9 @@ public:
     static int binOf(double nx, double ny);
 
     SpreadResponse() = default;
-    // nx, ny: unit gradient (CV_32F), zero where too weak to have an orientation.
+    // gradient: unit gradient (CV_32FC2: nx, ny), zero where too weak to have an orientation.
     // pad: how far (px) template features may reach beyond the image.
-    SpreadResponse(const cv::Mat& nx, const cv::Mat& ny, int pad);
+    SpreadResponse(const cv::Mat& gradient, int pad);
 
     bool empty() const { return dense_.empty(); }
     int pad() const { return pad_; }
