@@ -21,12 +21,13 @@ struct CameraOverlay {
         double angle_deg = 0;  // x_obj from +u towards +v
         QString label;        // class name (and score)
         bool picked = false;  // a clear grip was found for it
+        bool blocked = false;  // its grips were tested and none is clear: drawn crossed out
     };
     struct Finger {
         QPolygonF corners_px;
         bool clear = false;
         bool visible = true;
-        double background = 0;  // fraction of background pixels under it, 0..1
+        double background = 0;  // fraction of background pixels under it, 0..1; < 0: not measured
     };
 
     QImage segmentation;  // ARGB32, transparent where background

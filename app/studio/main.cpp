@@ -1,19 +1,68 @@
-// visguide-studio [--db FILE] [--screenshot FILE]
+// visguide-studio [--db FILE] [--screenshot FILE [--page NAME]]
 //   --db FILE          the model database (default: the last one used, else visguide-models.db
 //                      in the application data folder)
 //   --screenshot FILE  render the main window offscreen on the sample cell into FILE and exit
+//   --page NAME        with --screenshot: bring a page to the front first (teach, library,
+//                      calibration, run, conveyor); "conveyor" plays a short fast run and is
+//                      captured live, half-way through, on a frame with both a chosen grip and
+//                      a "no clear grip" in view
 // Exit 0 on success, 2 on bad arguments, 1 when the cell or database cannot be opened.
 #include <QApplication>
 #include <QStringList>
 #include <QCommandLineParser>
+#include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
+#include <QEventLoop>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
 
+#include "ConveyorRunJob.h"
 #include "StudioSession.h"
+#include "widgets/ConveyorPage.h"
 #include "widgets/MainWindow.h"
+
+namespace {
+
+// Plays a short fast run on the conveyor page and returns once the page shows a frame worth a
+// screenshot: past 40 % of the run, with at least one instance given a grip and one with no
+// clear grip well inside the image (else the run's last frame). The run is left going; the window's destruction
+// cancels it.
+void playConveyorForScreenshot(visguide::ui::ConveyorPage* page) {
+    using visguide::ui::ConveyorFrame;
+    using visguide::ui::ConveyorRunJob;
+    page->partsBox()->setValue(40);
+    page->seedBox()->setValue(2);
+    page->touchingBox()->setValue(0.3);
+    page->paceBox()->setCurrentIndex(page->paceBox()->findData(0.0));
+    QEventLoop loop;
+    bool done = false;
+    // Connected after the page's own slot: the page has drawn the frame when this one runs.
+    QObject::connect(page->job(), &ConveyorRunJob::frameReady, &loop, [&](const ConveyorFrame& f) {
+        const bool halfway = page->progressBar()->value() >= 0.4 * page->progressBar()->maximum();
+        int blockedInView = 0;  // a "no clear grip" cross away from the image border
+        for (const auto& inst : f.overlay.instances)
+            if (inst.blocked && inst.uv_obj.y() > 0.15 * f.image.height() && inst.uv_obj.y() < 0.85 * f.image.height())
+                ++blockedInView;
+        if (!done && halfway && f.with_grip > 0 && blockedInView > 0) {
+            done = true;
+            loop.quit();
+        }
+    });
+    QObject::connect(page->job(), &ConveyorRunJob::finished, &loop, [&] {
+        done = true;
+        loop.quit();
+    });
+    page->startButton()->click();
+    if (!done) loop.exec();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     // Arguments are checked before any platform plugin loads, so a bad option is exit 2 even
@@ -25,8 +74,13 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     QCommandLineOption dbOpt("db", "Model database file.", "FILE");
     QCommandLineOption shotOpt("screenshot", "Render the main window to FILE and exit.", "FILE");
+    QCommandLineOption pageOpt("page",
+                               "With --screenshot: the page in front (teach, library, calibration, run, conveyor; "
+                               "conveyor is captured during a short live run).",
+                               "NAME");
     parser.addOption(dbOpt);
     parser.addOption(shotOpt);
+    parser.addOption(pageOpt);
     if (!parser.parse(args)) {
         std::fprintf(stderr, "visguide-studio: %s\n", qPrintable(parser.errorText()));
         return 2;
@@ -37,6 +91,12 @@ int main(int argc, char** argv) {
     }
     if (!parser.positionalArguments().isEmpty()) {
         std::fprintf(stderr, "visguide-studio: unexpected argument '%s'\n", qPrintable(parser.positionalArguments().first()));
+        return 2;
+    }
+    const QString page = parser.value(pageOpt);
+    const QStringList pages = {"teach", "library", "calibration", "run", "conveyor"};
+    if (parser.isSet(pageOpt) && (!pages.contains(page) || !parser.isSet(shotOpt))) {
+        std::fprintf(stderr, "visguide-studio: --page takes one of %s, with --screenshot\n", qPrintable(pages.join(", ")));
         return 2;
     }
     // With no display at all, run offscreen and leave a screenshot instead of failing.
@@ -75,6 +135,11 @@ int main(int argc, char** argv) {
         window.resize(1600, 1000);
         window.show();
         QApplication::processEvents();
+        if (!page.isEmpty()) {
+            window.showPage(page);
+            QApplication::processEvents();
+        }
+        if (page == "conveyor") playConveyorForScreenshot(window.conveyorPage());
         if (!window.grab().save(file)) {
             std::fprintf(stderr, "visguide-studio: cannot write screenshot %s\n", qPrintable(file));
             return 1;

@@ -107,7 +107,12 @@ void CameraView::paintEvent(QPaintEvent*) {
             p.drawLine(o, axis(inst.uv_obj, inst.angle_deg, 30));
             p.setPen(QPen(Qt::green, 2));
             p.drawLine(o, axis(inst.uv_obj, inst.angle_deg + 90, 30));
-            p.setPen(col);
+            if (inst.blocked) {  // "no clear grip": a red cross over the part's origin
+                p.setPen(QPen(QColor(230, 30, 30), 3));
+                p.drawLine(o + QPointF(-12, -12), o + QPointF(12, 12));
+                p.drawLine(o + QPointF(-12, 12), o + QPointF(12, -12));
+            }
+            p.setPen(inst.blocked ? QColor(255, 90, 90) : col);
             p.drawText(o + QPointF(8, 16), inst.label);
         }
     }
@@ -122,8 +127,9 @@ void CameraView::paintEvent(QPaintEvent*) {
             p.setBrush(fill);
             p.drawPolygon(poly);
             p.setBrush(Qt::NoBrush);
-            p.drawText(poly.boundingRect().topRight() + QPointF(4, 0),
-                       QStringLiteral("%1%").arg(f.background * 100.0, 0, 'f', 1));
+            if (f.background >= 0)
+                p.drawText(poly.boundingRect().topRight() + QPointF(4, 0),
+                           QStringLiteral("%1%").arg(f.background * 100.0, 0, 'f', 1));
         }
     }
 }

@@ -16,6 +16,7 @@
 #include "StudioSession.h"
 #include "widgets/CalibrationPage.h"
 #include "widgets/CameraView.h"
+#include "widgets/ConveyorPage.h"
 #include "widgets/GripperPanel.h"
 #include "widgets/ModelLibraryWidget.h"
 #include "widgets/RunPage.h"
@@ -37,6 +38,7 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent) : QMainWindow(pa
     library_ = new ModelLibraryWidget(session_);
     calibration_ = new CalibrationPage(session_);
     run_ = new RunPage(session_);
+    conveyor_ = new ConveyorPage;
 
     flowDock_ = addDock(tr("Teach flow"), "teachFlowDock", flow_, Qt::LeftDockWidgetArea);
     addDock(tr("Teach box"), "teachBoxDock", teachBox_, Qt::RightDockWidgetArea);
@@ -48,6 +50,11 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent) : QMainWindow(pa
     tabifyDockWidget(libraryDock_, calibrationDock_);
     tabifyDockWidget(calibrationDock_, runDock_);
     flowDock_->raise();
+    // The live conveyor wants width (its own camera view beside the counters): under the
+    // camera view, out of the way of teaching until the operator asks for it.
+    conveyorDock_ = addDock(tr("Conveyor (live run)"), "conveyorDock", conveyor_, Qt::BottomDockWidgetArea);
+    conveyorDock_->hide();
+    connect(run_, &RunPage::conveyorRequested, this, [this] { showPage("conveyor"); });
     // The camera view gets the room; docks start at their working width (restoreState may
     // override this with the operator's own layout).
     resizeDocks({flowDock_, findChild<QDockWidget*>("teachBoxDock")}, {380, 360}, Qt::Horizontal);
@@ -150,7 +157,16 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::showPage(const QString& name) {
-    QDockWidget* d = name == "library" ? libraryDock_ : name == "calibration" ? calibrationDock_ : name == "run" ? runDock_ : flowDock_;
+    QDockWidget* d = name == "library"       ? libraryDock_
+                     : name == "calibration" ? calibrationDock_
+                     : name == "run"         ? runDock_
+                     : name == "conveyor"    ? conveyorDock_
+                                             : flowDock_;
+    if (d == conveyorDock_ && d->isHidden()) {
+        // Coming out of hiding: room enough for its camera view and the counter table.
+        d->show();
+        resizeDocks({d}, {int(height() * 0.55)}, Qt::Vertical);
+    }
     d->show();
     d->raise();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // MainWindow: VisGuide Studio's frame. The camera view in the centre; the teach flow, teach box
 // and gripper panel (Fig. 7) docked beside it; the model library, calibration and run pages
-// docked below. File (open / save database), Edit (undo / redo), View (overlays, zoom, docks).
+// docked below; the conveyor page (a run played live) docked under the camera view, hidden until
+// asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo), View (overlays, zoom, docks).
 // Window layout and overlay choices persist in QSettings.
 #include <QMainWindow>
 
@@ -12,6 +13,7 @@ namespace visguide::ui {
 
 class CalibrationPage;
 class CameraView;
+class ConveyorPage;
 class GripperPanel;
 class ModelLibraryWidget;
 class RunPage;
@@ -31,8 +33,9 @@ public:
     ModelLibraryWidget* library() const { return library_; }
     CalibrationPage* calibrationPage() const { return calibration_; }
     RunPage* runPage() const { return run_; }
+    ConveyorPage* conveyorPage() const { return conveyor_; }
     QLabel* cursorLabel() const { return cursor_; }
-    // Brings a docked page to the front: "teach", "library", "calibration", "run".
+    // Brings a docked page to the front: "teach", "library", "calibration", "run", "conveyor".
     void showPage(const QString& name);
 
 protected:
@@ -54,9 +57,11 @@ private:
     ModelLibraryWidget* library_;
     CalibrationPage* calibration_;
     RunPage* run_;
+    ConveyorPage* conveyor_;
     QDockWidget* libraryDock_;
     QDockWidget* calibrationDock_;
     QDockWidget* runDock_;
+    QDockWidget* conveyorDock_;
     QDockWidget* flowDock_;
     QLabel* cursor_;
 };

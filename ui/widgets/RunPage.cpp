@@ -82,6 +82,11 @@ RunPage::RunPage(StudioSession* session, QWidget* parent)
     batchText_->setObjectName("batchCounters");
     batchText_->setWordWrap(true);
     layout->addWidget(batchText_);
+    conveyorOpen_ = new QPushButton(tr("Conveyor: play a run live..."));
+    conveyorOpen_->setObjectName("conveyorOpenButton");
+    conveyorOpen_->setToolTip(tr("Parts arriving on the belt, picked on the fly (visguide run), shown frame by frame"));
+    layout->addWidget(conveyorOpen_);
+    connect(conveyorOpen_, &QPushButton::clicked, this, &RunPage::conveyorRequested);
 
     connect(batchRun_, &QPushButton::clicked, this, [this] {
         BatchRequest r;

@@ -2,7 +2,8 @@
 // RunPage: random scenes of the taught classes (touching parts included), locate them with the
 // engine's PickPlanner, and see for every instance the grip chosen (the first clear and
 // reachable one, CF) or why none is, with every grip tried in the tooltip. A batch of N scenes
-// runs on a worker thread (BatchRunJob) with progress, counters and cancel.
+// runs on a worker thread (BatchRunJob) with progress, counters and cancel. The conveyor run
+// time, played live, has its own page (ConveyorPage): the button here asks for it.
 #include <QWidget>
 
 class QLabel;
@@ -31,6 +32,11 @@ public:
     QPushButton* batchCancelButton() const { return batchCancel_; }
     QProgressBar* batchProgress() const { return batchBar_; }
     QLabel* batchLabel() const { return batchText_; }
+    QPushButton* conveyorButton() const { return conveyorOpen_; }
+
+signals:
+    // The operator wants the conveyor page.
+    void conveyorRequested();
 
 private:
     void showRun();
@@ -50,6 +56,7 @@ private:
     QPushButton* batchCancel_;
     QProgressBar* batchBar_;
     QLabel* batchText_;
+    QPushButton* conveyorOpen_;
 };
 
 }  // namespace visguide::ui
