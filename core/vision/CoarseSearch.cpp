@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/core/hal/intrin.hpp>
 
@@ -94,16 +95,23 @@ std::vector<MatchPose> CoarseSearch::search(const SpreadResponse& response, cons
     };
     std::vector<std::vector<Pair>> byBound(static_cast<size_t>(kMaxScore - thr + 1));
     std::vector<int> scaleK(templates_.size());
-    // Per grid row, the columns [first, last) spanned by its cells, summed as whole vectors
-    // (8-bit saturating: a sum that reaches 255 is taken as the template's maximum).
-    std::vector<std::pair<int, int>> rowRange(static_cast<size_t>(GH), {0, 0});
-    for (int j = 0; j < GH; ++j) {
-        const auto& sp = spans[static_cast<size_t>(j)];
-        if (!sp.empty())
-            rowRange[static_cast<size_t>(j)] = {sp.front().first, sp.back().second};
-    }
+    // Per grid row, the spans merged where whole 16-byte vectors from their starts would
+    // overlap, summed as whole vectors (8-bit saturating: a sum that reaches 255 is taken as
+    // the template's maximum).
     constexpr int kLanes = 16;
-    cv::Mat acc(GH, (GW + kLanes - 1) / kLanes * kLanes + kLanes, CV_8U, cv::Scalar(0));
+    std::vector<std::vector<std::pair<int, int>>> vectorSpans(static_cast<size_t>(GH));
+    for (int j = 0; j < GH; ++j) {
+        auto& out = vectorSpans[static_cast<size_t>(j)];
+        for (const auto& sp : spans[static_cast<size_t>(j)]) {
+            if (!out.empty() &&
+                sp.first < out.back().first + (out.back().second - out.back().first + kLanes - 1) / kLanes * kLanes)
+                out.back().second = sp.second;
+            else
+                out.push_back(sp);
+        }
+    }
+    const size_t screenStep = response.screenStep();
+    std::vector<const uchar*> rowZero;  // per feature, its screen map at grid row 0
     for (size_t ti = 0; ti < templates_.size(); ++ti) {
         const Template& t = templates_[ti];
         const int nf = static_cast<int>(t.features.size());
@@ -118,32 +126,42 @@ std::vector<MatchPose> CoarseSearch::search(const SpreadResponse& response, cons
         if (raw > SpreadResponse::kMaxSimilarity * nf)
             continue;
         raw = std::min(raw, 255);
-        acc.setTo(0);
-        for (const auto& f : t.features) {
-            for (int j = 0; j < GH; ++j) {
-                const auto [i0, i1] = rowRange[static_cast<size_t>(j)];
-                if (i0 >= i1)
-                    continue;
-                const uchar* r =
-                    response.screenRow(f.bin, f.dx & 1, f.dy & 1, j + (f.dy >> 1)) + (f.dx >> 1);
-                uchar* a = acc.ptr<uchar>(j);
+        rowZero.clear();
+        for (const auto& f : t.features)
+            rowZero.push_back(response.screenRow(f.bin, f.dx & 1, f.dy & 1, f.dy >> 1) + (f.dx >> 1));
+        auto keep = [&](int i, int j, int sum) {
+            const int bound = sum >= 255 ? kMaxScore : std::min(kMaxScore, (sum * k) >> 8);
+            byBound[static_cast<size_t>(bound - thr)].push_back({j * GW + i, static_cast<int>(ti)});
+        };
+        // Row by row, 16 grid points at a time, the sum over features held in a register.
+        for (int j = 0; j < GH; ++j) {
+            const uchar* inRegion = cells.ptr<uchar>(j);
+            const size_t rowOffset = static_cast<size_t>(j) * screenStep;
+            for (const auto& [i0, i1] : vectorSpans[static_cast<size_t>(j)]) {
 #if CV_SIMD128
-                for (int i = i0; i < i1; i += kLanes)
-                    cv::v_store(a + i, cv::v_load(a + i) + cv::v_load(r + i));  // saturating
+                const cv::v_uint8x16 rawV = cv::v_setall_u8(static_cast<uchar>(raw));
+                for (int i = i0; i < i1; i += kLanes) {
+                    cv::v_uint8x16 sum = cv::v_setzero_u8();
+                    for (const uchar* r : rowZero)
+                        sum += cv::v_load(r + rowOffset + i);  // saturating
+                    if (!cv::v_check_any(sum >= rawV))
+                        continue;
+                    uchar lane[kLanes];
+                    cv::v_store(lane, sum);
+                    for (int q = 0; q < kLanes && i + q < GW; ++q)
+                        if (inRegion[i + q] && lane[q] >= raw)
+                            keep(i + q, j, lane[q]);
+                }
 #else
-                for (int i = i0; i < i1; ++i)
-                    a[i] = static_cast<uchar>(std::min(255, a[i] + r[i]));
+                for (int i = i0; i < i1; ++i) {
+                    int sum = 0;
+                    for (const uchar* r : rowZero)
+                        sum += r[rowOffset + static_cast<size_t>(i)];
+                    if (inRegion[i] && sum >= raw)
+                        keep(i, j, sum);
+                }
 #endif
             }
-        }
-        for (int j = 0; j < GH; ++j) {
-            const uchar* a = acc.ptr<uchar>(j);
-            for (const auto& sp : spans[static_cast<size_t>(j)])
-                for (int i = sp.first; i < sp.second; ++i)
-                    if (a[i] >= raw) {
-                        const int bound = a[i] == 255 ? kMaxScore : std::min(kMaxScore, (a[i] * k) >> 8);
-                        byBound[static_cast<size_t>(bound - thr)].push_back({j * GW + i, static_cast<int>(ti)});
-                    }
         }
     }
 
@@ -152,7 +170,7 @@ std::vector<MatchPose> CoarseSearch::search(const SpreadResponse& response, cons
     // so the local maxima >= B are final; we stop there when there are max_count of them.
     cv::Mat best(H, W, CV_16U, cv::Scalar(0)), bestT(H, W, CV_16U, cv::Scalar(0));
     std::vector<int> touched;  // pixels holding a score (y * W + x)
-    std::vector<const uchar*> featurePtr;
+    std::vector<std::vector<const uchar*>> featurePtr(templates_.size());  // per template, lazily
     const size_t step = response.denseStep();
     auto isLocalMax = [&](int x, int y, ushort v) {
         for (int dy = -1; dy <= 1; ++dy)
@@ -169,31 +187,34 @@ std::vector<MatchPose> CoarseSearch::search(const SpreadResponse& response, cons
     int done = kMaxScore + 1;  // every pair bounded >= done is evaluated
     for (int bound = kMaxScore; bound >= thr; --bound) {
         for (const Pair& pr : byBound[static_cast<size_t>(bound - thr)]) {
-            const Template& t = templates_[static_cast<size_t>(pr.templ)];
             const int k = scaleK[static_cast<size_t>(pr.templ)];
-            featurePtr.clear();
-            for (const auto& f : t.features)
-                featurePtr.push_back(response.denseRow(f.bin, f.dy) + f.dx);
+            std::vector<const uchar*>& features = featurePtr[static_cast<size_t>(pr.templ)];
+            if (features.empty())
+                for (const auto& f : templates_[static_cast<size_t>(pr.templ)].features)
+                    features.push_back(response.denseRow(f.bin, f.dy) + f.dx);
+            // The 2x2 pixels' sums at once, in four 16-bit lanes (sums are <= 4 x 64). The
+            // pixels right of or below the image read the zero padding.
             const int i = pr.cell % GW, j = pr.cell / GW;
-            for (int y = 2 * j; y < std::min(H, 2 * j + 2); ++y) {
-                const uchar* m = roi.ptr<uchar>(y);
-                ushort* b = best.ptr<ushort>(y);
-                ushort* bt = bestT.ptr<ushort>(y);
-                const size_t rowOffset = static_cast<size_t>(y) * step;
-                for (int x = 2 * i; x < std::min(W, 2 * i + 2); ++x) {
-                    if (!m[x])
-                        continue;
-                    int sum = 0;
-                    for (const uchar* p : featurePtr)
-                        sum += p[rowOffset + static_cast<size_t>(x)];
-                    const int v = (sum * k) >> 8;
-                    // Of equal scores the first template, as a dense pass in template order.
-                    if (v >= thr && (v > b[x] || (v == b[x] && pr.templ < bt[x]))) {
-                        if (b[x] == 0)
-                            touched.push_back(y * W + x);
-                        b[x] = static_cast<ushort>(v);
-                        bt[x] = static_cast<ushort>(pr.templ);
-                    }
+            const size_t offset0 = static_cast<size_t>(2 * j) * step + static_cast<size_t>(2 * i);
+            const size_t offset1 = offset0 + step;
+            uint64_t lanes = 0;
+            for (const uchar* p : features) {
+                const uint64_t a = p[offset0], b = p[offset0 + 1], c = p[offset1], d = p[offset1 + 1];
+                lanes += a | (b << 16) | (c << 32) | (d << 48);
+            }
+            for (int q = 0; q < 4; ++q) {
+                const int x = 2 * i + (q & 1), y = 2 * j + (q >> 1);
+                if (x >= W || y >= H || !roi.ptr<uchar>(y)[x])
+                    continue;
+                const int v = (static_cast<int>((lanes >> (16 * q)) & 0xFFFF) * k) >> 8;
+                ushort& b = best.ptr<ushort>(y)[x];
+                ushort& bt = bestT.ptr<ushort>(y)[x];
+                // Of equal scores the first template, as a dense pass in template order.
+                if (v >= thr && (v > b || (v == b && pr.templ < bt))) {
+                    if (b == 0)
+                        touched.push_back(y * W + x);
+                    b = static_cast<ushort>(v);
+                    bt = static_cast<ushort>(pr.templ);
                 }
             }
         }

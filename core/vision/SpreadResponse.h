@@ -52,6 +52,8 @@ public:
     }
     // Row step of the dense maps (all the same size).
     size_t denseStep() const { return dense_.front().step; }
+    // Row step of the screen maps (all the same size).
+    size_t screenStep() const { return screen_.front().step; }
     int screenPad() const { return screen_pad_; }
     // The stride-2 grid's size: grid point (i, j) is image pixel (2 i, 2 j).
     int gridWidth() const { return (width_ + 1) / 2; }
