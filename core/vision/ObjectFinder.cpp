@@ -48,6 +48,11 @@ TrackPoints trackPointsOf(const std::vector<ModelPoint>& pts)
     return t;
 }
 
+// Top-level tracking skips a candidate that starts within this fraction of the model radius and
+// this many coarse angle steps of a better candidate's converged pose.
+constexpr double kClaimRadius = 0.25;
+constexpr double kClaimAngleSteps = 2;
+
 }  // namespace
 
 struct ObjectFinder::Prepared {
@@ -286,7 +291,26 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
             const Level& L = levels[static_cast<size_t>(l)];
             const TrackPoints& pts = P.track_points[static_cast<size_t>(std::min(l, M.levels() - 1))];
             const double r = M.radius() / (1 << l);
+            // At the top level, in coarse score order: a candidate starting near (position and
+            // angle) where a better one has converged onto a part is not tracked; it would reach
+            // the same pose and be dropped as a duplicate below.
+            std::vector<MatchPose> claimed;
+            const double modulus = M.angleModulusDeg() * CV_PI / 180;
+            auto isClaimed = [&](const MatchPose& c) {
+                for (const auto& k : claimed) {
+                    if (std::hypot(k.u - c.u, k.v - c.v) >= kClaimRadius * M.radius())
+                        continue;
+                    const double da = wrapAngle(c.theta - k.theta + 0.5 * modulus, modulus) - 0.5 * modulus;
+                    if (round || std::fabs(da) <= kClaimAngleSteps * P.angle_step)
+                        return true;
+                }
+                return false;
+            };
             for (auto& c : cands) {
+                if (l == top && isClaimed(c)) {
+                    c.score = -1;
+                    continue;
+                }
                 double stepPos = 2.0 * (1 << l), stepA = round ? 0 : 2.0 / r, stepS = 2.0 / r;
                 c.score = scoreAt(L, l, pts, c);
                 for (int it = 0; it < 40 && stepPos >= 0.49 * (1 << l); ++it) {
@@ -315,6 +339,8 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                         stepS *= 0.5;
                     }
                 }
+                if (l == top && c.score >= settings_.track_score_top)
+                    claimed.push_back(c);
             }
             // Drop weak candidates and duplicates that converged onto one part.
             std::sort(cands.begin(), cands.end(), [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
