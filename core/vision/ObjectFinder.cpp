@@ -313,10 +313,14 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                 }
                 double stepPos = 2.0 * (1 << l), stepA = round ? 0 : 2.0 / r, stepS = 2.0 / r;
                 c.score = scoreAt(L, l, pts, c);
+                // The reverse of the last accepted move leads back to a pose that scored lower.
+                int lastD = -1, lastSgn = 0;
                 for (int it = 0; it < 40 && stepPos >= 0.49 * (1 << l); ++it) {
                     bool improved = false;
                     for (int d = 0; d < 4; ++d) {
                         for (int sgn : {-1, 1}) {
+                            if (d == lastD && sgn == -lastSgn)
+                                continue;
                             MatchPose q = c;
                             if (d == 0) q.u += sgn * stepPos;
                             if (d == 1) q.v += sgn * stepPos;
@@ -330,10 +334,13 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                             if (q.score > c.score + 1e-9) {
                                 c = q;
                                 improved = true;
+                                lastD = d;
+                                lastSgn = sgn;
                             }
                         }
                     }
                     if (!improved) {
+                        lastD = -1;
                         stepPos *= 0.5;
                         stepA *= 0.5;
                         stepS *= 0.5;
