@@ -311,7 +311,10 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
                     c.score = -1;
                     continue;
                 }
-                double stepPos = 2.0 * (1 << l), stepA = round ? 0 : 2.0 / r, stepS = 2.0 / r;
+                // Below the top level the pose comes from the level above to within about half
+                // a pixel here: the search starts at half the top level's steps.
+                const double startStep = l == top ? 2.0 : 1.0;
+                double stepPos = startStep * (1 << l), stepA = round ? 0 : startStep / r, stepS = startStep / r;
                 c.score = scoreAt(L, l, pts, c);
                 // The reverse of the last accepted move leads back to a pose that scored lower.
                 int lastD = -1, lastSgn = 0;
