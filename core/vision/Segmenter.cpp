@@ -47,14 +47,33 @@ double medianOf(std::vector<float>& v)
     return *mid;
 }
 
-// The polynomial terms x^i y^j, i + j <= order, on coordinates scaled to [-1, 1].
-void terms(double x, double y, int order, double* out)
-{
-    int k = 0;
-    for (int d = 0; d <= order; ++d)
-        for (int i = d; i >= 0; --i)
-            out[k++] = std::pow(x, i) * std::pow(y, d - i);
-}
+// N = pol * (I / max(B, 1) - 1) at pixels x0, x0 + step, ... < x1 of row y, into out[0..]: the
+// one formula behind the frame mask, every window mask and the threshold's statistics, so that
+// they agree bit for bit.
+class RowFlattener {
+public:
+    explicit RowFlattener(const BeltModel& belt)
+        : belt_(belt), gain_(static_cast<float>(belt.reference_gain)),
+          pol_(static_cast<float>(belt.polarity)) {}
+
+    void operator()(const uchar* grey_row, int y, int x0, int x1, int step, float* out) const
+    {
+        if (!belt_.reference.empty()) {
+            const float* r = belt_.reference.ptr<float>(y);
+            for (int x = x0; x < x1; x += step)
+                *out++ = pol_ * (static_cast<float>(grey_row[x]) / std::max(r[x] * gain_, 1.0f) -
+                                 1.0f);
+        } else {
+            const float* b = belt_.background.ptr<float>(y);
+            for (int x = x0; x < x1; x += step)
+                *out++ = pol_ * (static_cast<float>(grey_row[x]) / std::max(b[x], 1.0f) - 1.0f);
+        }
+    }
+
+private:
+    const BeltModel& belt_;
+    float gain_, pol_;
+};
 
 }  // namespace
 
@@ -66,46 +85,69 @@ Segmenter::Segmenter(SegmenterSettings settings) : settings_(settings)
                                     " out of range 0..4");
     if (settings_.model_downsample < 1)
         throw std::invalid_argument("Segmenter: model_downsample must be >= 1");
+    if (settings_.expected_polarity < -1 || settings_.expected_polarity > 1)
+        throw std::invalid_argument("Segmenter: expected_polarity must be -1, 0 or +1");
+    if (!(settings_.max_reference_gain_change > 1))
+        throw std::invalid_argument("Segmenter: max_reference_gain_change must be > 1");
 }
 
 void Segmenter::setReference(const cv::Mat& empty_scene)
 {
-    toGrey8(empty_scene, "Segmenter::setReference").convertTo(reference_, CV_32F);
+    // A new buffer: belt models fitted earlier share the old one and must keep it.
+    cv::Mat reference;
+    toGrey8(empty_scene, "Segmenter::setReference").convertTo(reference, CV_32F);
+    reference_ = reference;
+    reference_mean_ = cv::mean(reference_)[0];
+    cv::resize(reference_, reference_small_, modelSize(reference_.size()), 0, 0, cv::INTER_AREA);
 }
 
-void Segmenter::clearReference() { reference_.release(); }
-
-Segmentation Segmenter::segment(const cv::Mat& image) const
+cv::Size Segmenter::modelSize(const cv::Size& image) const
 {
-    const cv::Mat grey = toGrey8(image, "Segmenter::segment");
+    const int ds = std::max(1, std::min(settings_.model_downsample,
+                                        std::min(image.width, image.height) / 16));
+    return {std::max(1, image.width / ds), std::max(1, image.height / ds)};
+}
+
+void Segmenter::clearReference()
+{
+    reference_.release();
+    reference_small_.release();
+    reference_mean_ = 0;
+}
+
+BeltModel Segmenter::fitBelt(const cv::Mat& image) const
+{
+    return fitBeltOnGrey(toGrey8(image, "Segmenter::segment"));
+}
+
+BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey) const
+{
     if (!reference_.empty() && reference_.size() != grey.size())
         throw std::invalid_argument(
             "Segmenter::segment: image is " + std::to_string(grey.cols) + "x" +
             std::to_string(grey.rows) + " but the empty-scene reference is " +
             std::to_string(reference_.cols) + "x" + std::to_string(reference_.rows));
 
-    const int ds = std::max(1, std::min(settings_.model_downsample,
-                                        std::min(grey.cols, grey.rows) / 16));
     cv::Mat small;
-    cv::resize(grey, small, cv::Size(std::max(1, grey.cols / ds), std::max(1, grey.rows / ds)),
-               0, 0, cv::INTER_AREA);
+    cv::resize(grey, small, modelSize(grey.size()), 0, 0, cv::INTER_AREA);
     small.convertTo(small, CV_32F);
     const int n = small.rows * small.cols;
 
     cv::Mat bgSmall(small.size(), CV_32F);
     std::vector<uchar> inlier(static_cast<size_t>(n), 1);
-    std::vector<float> tmp;
-    tmp.reserve(static_cast<size_t>(n));
+    std::vector<float> tmp(static_cast<size_t>(n));
+    std::vector<float> abs;
+    abs.reserve(static_cast<size_t>(n));
     double sigmaSmall = 0.01;
     int pass = 0;
 
     auto updateInliers = [&]() {
         // Robust sigma of the ratio residual over the current inliers, then a new inlier set.
-        tmp.clear();
+        const float* sm = small.ptr<float>();
+        const float* bg = bgSmall.ptr<float>();
         for (int i = 0; i < n; ++i)
-            tmp.push_back(small.ptr<float>()[i] / std::max(1.0f, bgSmall.ptr<float>()[i]) - 1.0f);
-        std::vector<float> abs;
-        abs.reserve(tmp.size());
+            tmp[static_cast<size_t>(i)] = sm[i] / std::max(1.0f, bg[i]) - 1.0f;
+        abs.clear();
         for (int i = 0; i < n; ++i)
             if (inlier[static_cast<size_t>(i)])
                 abs.push_back(std::fabs(tmp[static_cast<size_t>(i)]));
@@ -120,9 +162,7 @@ Segmentation Segmenter::segment(const cv::Mat& image) const
             inlier[static_cast<size_t>(i)] = std::fabs(tmp[static_cast<size_t>(i)]) < lim;
     };
 
-    cv::Mat refSmall;
-    if (!reference_.empty())
-        cv::resize(reference_, refSmall, small.size(), 0, 0, cv::INTER_AREA);
+    const cv::Mat& refSmall = reference_small_;
 
     {
         // Start from a flat belt at the median: the belt covers most of the view.
@@ -140,6 +180,33 @@ Segmentation Segmenter::segment(const cv::Mat& image) const
 
     const int order = settings_.polynomial_order;
     const int nt = (order + 1) * (order + 2) / 2;
+    // The polynomial terms x^i y^j of every small pixel, once (the same at every iteration),
+    // from the powers of each column's x and each row's y (coordinates scaled to [-1, 1]).
+    std::vector<double> termsAt;
+    if (refSmall.empty()) {
+        const size_t po = static_cast<size_t>(order) + 1;
+        std::vector<double> xPow(static_cast<size_t>(small.cols) * po),
+            yPow(static_cast<size_t>(small.rows) * po);
+        for (int x = 0; x < small.cols; ++x)
+            for (int i = 0; i <= order; ++i)
+                xPow[static_cast<size_t>(x) * po + static_cast<size_t>(i)] =
+                    std::pow(2.0 * (x + 0.5) / small.cols - 1, i);
+        for (int y = 0; y < small.rows; ++y)
+            for (int i = 0; i <= order; ++i)
+                yPow[static_cast<size_t>(y) * po + static_cast<size_t>(i)] =
+                    std::pow(2.0 * (y + 0.5) / small.rows - 1, i);
+        termsAt.resize(static_cast<size_t>(n) * static_cast<size_t>(nt));
+        for (int y = 0; y < small.rows; ++y)
+            for (int x = 0; x < small.cols; ++x) {
+                double* t = termsAt.data() + static_cast<size_t>(y * small.cols + x) * nt;
+                const double* xp = xPow.data() + static_cast<size_t>(x) * po;
+                const double* yp = yPow.data() + static_cast<size_t>(y) * po;
+                int k = 0;
+                for (int d = 0; d <= order; ++d)
+                    for (int i = d; i >= 0; --i)
+                        t[k++] = xp[i] * yp[d - i];  // as terms() orders them
+            }
+    }
     cv::Mat coeffs;
     for (int iter = 0; iter < 6; ++iter) {
         if (!refSmall.empty()) {
@@ -154,35 +221,33 @@ Segmentation Segmenter::segment(const cv::Mat& image) const
             bgSmall = refSmall * (swr / sw);
         } else {
             cv::Mat A = cv::Mat::zeros(nt, nt, CV_64F), b = cv::Mat::zeros(nt, 1, CV_64F);
-            std::vector<double> t(static_cast<size_t>(nt));
             int used = 0;
-            for (int y = 0; y < small.rows; ++y)
-                for (int x = 0; x < small.cols; ++x) {
-                    if (!inlier[static_cast<size_t>(y * small.cols + x)])
-                        continue;
-                    terms(2.0 * (x + 0.5) / small.cols - 1, 2.0 * (y + 0.5) / small.rows - 1,
-                          order, t.data());
-                    const double z = small.at<float>(y, x);
-                    for (int r = 0; r < nt; ++r) {
-                        b.at<double>(r) += t[static_cast<size_t>(r)] * z;
-                        for (int c = 0; c < nt; ++c)
-                            A.at<double>(r, c) += t[static_cast<size_t>(r)] * t[static_cast<size_t>(c)];
-                    }
-                    ++used;
+            for (int i = 0; i < n; ++i) {
+                if (!inlier[static_cast<size_t>(i)])
+                    continue;
+                const double* t = termsAt.data() + static_cast<size_t>(i) * nt;
+                const double z = small.ptr<float>()[i];
+                for (int r = 0; r < nt; ++r) {
+                    b.at<double>(r) += t[r] * z;
+                    double* Ar = A.ptr<double>(r);
+                    for (int c = 0; c < nt; ++c)
+                        Ar[c] += t[r] * t[c];
                 }
+                ++used;
+            }
             if (used < 4 * nt)
                 break;
             if (!cv::solve(A, b, coeffs, cv::DECOMP_SVD))
                 break;
-            for (int y = 0; y < small.rows; ++y)
-                for (int x = 0; x < small.cols; ++x) {
-                    terms(2.0 * (x + 0.5) / small.cols - 1, 2.0 * (y + 0.5) / small.rows - 1,
-                          order, t.data());
-                    double z = 0;
-                    for (int r = 0; r < nt; ++r)
-                        z += coeffs.at<double>(r) * t[static_cast<size_t>(r)];
-                    bgSmall.at<float>(y, x) = static_cast<float>(z);
-                }
+            const double* co = coeffs.ptr<double>();
+            float* bg = bgSmall.ptr<float>();
+            for (int i = 0; i < n; ++i) {
+                const double* t = termsAt.data() + static_cast<size_t>(i) * nt;
+                double z = 0;
+                for (int r = 0; r < nt; ++r)
+                    z += co[r] * t[r];
+                bg[i] = static_cast<float>(z);
+            }
         }
         updateInliers();
     }
@@ -194,51 +259,63 @@ Segmentation Segmenter::segment(const cv::Mat& image) const
         if (std::fabs(r) > 5 * sigmaSmall)
             (r > 0 ? pos : neg) += std::fabs(r);
     }
-    Segmentation out;
-    out.polarity = pos >= neg ? 1 : -1;
+    BeltModel belt;
+    belt.image_size = grey.size();
+    belt.polarity = pos >= neg ? 1 : -1;
 
     if (!reference_.empty()) {
-        const double k = cv::mean(bgSmall)[0] / std::max(1e-6, cv::mean(refSmall)[0]);
-        out.background = reference_ * k;
+        belt.reference = reference_;
+        belt.reference_gain = cv::mean(bgSmall)[0] / std::max(1e-6, cv::mean(refSmall)[0]);
+        belt.background_level = belt.reference_gain * reference_mean_;
     } else {
-        cv::resize(bgSmall, out.background, grey.size(), 0, 0, cv::INTER_LINEAR);
+        cv::resize(bgSmall, belt.background, grey.size(), 0, 0, cv::INTER_LINEAR);
+        belt.background_level = cv::mean(belt.background)[0];
     }
-    out.background_level = cv::mean(out.background)[0];
 
-    cv::Mat g32;
-    grey.convertTo(g32, CV_32F);
-    cv::Mat safeBg = cv::max(out.background, 1.0);
-    cv::Mat N;
-    cv::divide(g32, safeBg, N);
-    N -= 1.0;
-    if (out.polarity < 0)
-        N = -N;
-
-    // Full-resolution noise and Otsu on a subsample (every 2nd row and column).
-    std::vector<float> sample;
-    sample.reserve(static_cast<size_t>(N.total() / 4 + 1));
-    for (int y = 0; y < N.rows; y += 2) {
-        const float* p = N.ptr<float>(y);
-        for (int x = 0; x < N.cols; x += 2)
-            sample.push_back(p[x]);
-    }
+    // Full-resolution noise and Otsu on a subsample (every 2nd row and column) of N.
+    const RowFlattener flatten(belt);
+    const int per_row = (grey.cols + 1) / 2;
+    std::vector<float> sample(static_cast<size_t>(per_row) * static_cast<size_t>((grey.rows + 1) / 2));
+    for (int y = 0, k = 0; y < grey.rows; y += 2, ++k)
+        flatten(grey.ptr<uchar>(y), y, 0, grey.cols, 2,
+                sample.data() + static_cast<size_t>(k) * per_row);
     std::vector<float> absS(sample.size());
     for (size_t i = 0; i < sample.size(); ++i)
         absS[i] = std::fabs(sample[i]);
     const double sigma = std::max(1e-4, 1.4826 * medianOf(absS));
-    out.noise_sigma = sigma;
+    belt.noise_sigma = sigma;
 
     float maxV = 0;
     for (float v : sample)
         maxV = std::max(maxV, v);
     const double floorT = settings_.noise_sigmas * sigma;
+
+    // Doubt (see the header): the "belt" that was fitted may be the parts.
+    if (!reference_.empty()) {
+        const double f = settings_.max_reference_gain_change;
+        if (!(belt.reference_gain >= 1 / f && belt.reference_gain <= f)) {
+            belt.belt_doubtful = true;
+            belt.belt_doubt = "the belt fitted at " + std::to_string(belt.reference_gain) +
+                              " x the empty-scene reference (allowed 1/" + std::to_string(f) +
+                              " .. " + std::to_string(f) + "): the input is probably mostly part";
+        }
+    }
+    if (settings_.expected_polarity != 0 && maxV > floorT &&
+        belt.polarity != settings_.expected_polarity) {
+        belt.belt_doubtful = true;
+        belt.belt_doubt += std::string(belt.belt_doubt.empty() ? "" : "; ") +
+                           "the outliers are " + (belt.polarity > 0 ? "brighter" : "darker") +
+                           " than the fitted belt, parts are expected " +
+                           (settings_.expected_polarity > 0 ? "brighter" : "darker") +
+                           ": the input is probably mostly part";
+    }
+
     if (maxV <= floorT) {
         // Nothing stands out of the belt: an empty scene.
-        out.threshold = floorT;
-        out.part_contrast = 0;
-        out.mask = cv::Mat::zeros(grey.size(), CV_8U);
-        out.normalized = N;
-        return out;
+        belt.empty_scene = true;
+        belt.threshold = floorT;
+        belt.part_contrast = 0;
+        return belt;
     }
     constexpr int bins = 256;
     std::vector<double> hist(bins, 0.0);
@@ -273,12 +350,79 @@ Segmentation Segmenter::segment(const cv::Mat& image) const
         if (v > otsu)
             fg.push_back(v);
     const double level = fg.empty() ? otsu : medianOf(fg);
-    out.part_contrast = level;
-    out.threshold = std::max(floorT, std::min(otsu, settings_.max_edge_fraction * level));
-    cv::compare(N, out.threshold, out.mask, cv::CMP_GT);
-    out.normalized = N * (1.0 / level);
-    out.threshold /= level;
+    belt.part_contrast = level;
+    belt.threshold = std::max(floorT, std::min(otsu, settings_.max_edge_fraction * level));
+    return belt;
+}
+
+Segmentation Segmenter::segment(const cv::Mat& image) const
+{
+    const cv::Mat grey = toGrey8(image, "Segmenter::segment");
+    const BeltModel belt = fitBeltOnGrey(grey);
+    Segmentation out;
+    out.polarity = belt.polarity;
+    out.noise_sigma = belt.noise_sigma;
+    out.background_level = belt.background_level;
+    out.part_contrast = belt.part_contrast;
+    out.belt_doubtful = belt.belt_doubtful;
+    out.belt_doubt = belt.belt_doubt;
+    if (!belt.reference.empty())
+        out.background = belt.reference * belt.reference_gain;
+    else
+        out.background = belt.background;
+
+    // One pass: N, the mask, then N normalised in place.
+    const RowFlattener flatten(belt);
+    const float thr = static_cast<float>(belt.threshold);
+    const float toLevel = belt.empty_scene ? 1.0f : static_cast<float>(1.0 / belt.part_contrast);
+    out.normalized.create(grey.size(), CV_32F);
+    out.mask.create(grey.size(), CV_8U);
+    for (int y = 0; y < grey.rows; ++y) {
+        float* N = out.normalized.ptr<float>(y);
+        uchar* m = out.mask.ptr<uchar>(y);
+        flatten(grey.ptr<uchar>(y), y, 0, grey.cols, 1, N);
+        if (belt.empty_scene) {
+            std::fill(m, m + grey.cols, uchar(0));
+            continue;
+        }
+        for (int x = 0; x < grey.cols; ++x) {
+            m[x] = N[x] > thr ? 255 : 0;
+            N[x] *= toLevel;
+        }
+    }
+    out.threshold = belt.empty_scene ? belt.threshold : belt.threshold / belt.part_contrast;
     return out;
+}
+
+cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt,
+                                const cv::Rect& window) const
+{
+    const cv::Mat grey = toGrey8(image, "Segmenter::maskInWindow");
+    if (grey.size() != belt.image_size)
+        throw std::invalid_argument(
+            "Segmenter::maskInWindow: image is " + std::to_string(grey.cols) + "x" +
+            std::to_string(grey.rows) + " but the belt model was fitted on " +
+            std::to_string(belt.image_size.width) + "x" + std::to_string(belt.image_size.height));
+    if (window.empty() || (window & cv::Rect(0, 0, grey.cols, grey.rows)) != window)
+        throw std::invalid_argument("Segmenter::maskInWindow: window " +
+                                    std::to_string(window.width) + "x" +
+                                    std::to_string(window.height) + " at (" +
+                                    std::to_string(window.x) + ", " + std::to_string(window.y) +
+                                    ") is empty or not inside the image");
+    cv::Mat mask(window.size(), CV_8U, cv::Scalar(0));
+    if (belt.empty_scene)
+        return mask;
+    const RowFlattener flatten(belt);
+    const float thr = static_cast<float>(belt.threshold);
+    std::vector<float> N(static_cast<size_t>(window.width));
+    for (int r = 0; r < window.height; ++r) {
+        const int y = window.y + r;
+        flatten(grey.ptr<uchar>(y), y, window.x, window.x + window.width, 1, N.data());
+        uchar* m = mask.ptr<uchar>(r);
+        for (int x = 0; x < window.width; ++x)
+            m[x] = N[static_cast<size_t>(x)] > thr ? 255 : 0;
+    }
+    return mask;
 }
 
 }  // namespace visguide

@@ -8,7 +8,23 @@
 // sign of the outliers. The threshold is Otsu's on N, capped at 30% of the part level (half-covered pixels sit at 50%, noise included) so that a
 // pixel half covered by a part is always foreground: the clear-grip test reads this mask, and it
 // must never see belt where there is part.
+//
+// The work splits in two: fitBelt fixes B, the polarity and the threshold from the whole frame
+// (on the downsampled image and a 2x2 subsample of N: a few ms), maskInWindow thresholds any
+// window of that frame with them. segment() is the two over the whole frame, so a window's mask
+// is exactly the frame mask's pixels there.
+//
+// Doubt: the fit assumes belt covers most of its input. On an input that is mostly part the
+// "belt" locks onto the parts and the mask comes out empty (or shows the belt): such a result is
+// flagged (belt_doubtful), never returned as a plain empty mask, when the segmenter can tell --
+// with an empty-scene reference (the fitted gain k then departs from 1 by about the part
+// contrast) or with an expected polarity (the outliers then have the other sign). Without
+// either, a wholly-part input is indistinguishable from an empty belt.
+#include <string>
+
 #include <opencv2/core.hpp>
+
+#include "vision/BeltModel.h"
 
 namespace visguide {
 
@@ -17,6 +33,13 @@ struct SegmenterSettings {
     int model_downsample = 8;       // the surface is fitted on an image this much smaller
     double max_edge_fraction = 0.3; // threshold cap, as a fraction of the part level
     double noise_sigmas = 4.0;      // threshold floor, in robust noise sigmas
+    // +1 / -1 when the parts are known to be brighter / darker than the belt: a frame whose
+    // outliers have the other sign is flagged doubtful (the polarity is still the one found).
+    // 0: either polarity, no such check.
+    int expected_polarity = 0;
+    // With a reference: a fitted gain k = B / reference outside [1 / this, this] is flagged
+    // doubtful (the "belt" was not the belt; exposure drift between frames stays well inside).
+    double max_reference_gain_change = 1.5;
 };
 
 struct Segmentation {
@@ -28,6 +51,10 @@ struct Segmentation {
     double part_contrast = 0;   // |I / B - 1| typical on parts (the part level)
     double noise_sigma = 0;     // robust sigma of the flattened background
     double background_level = 0;  // mean of B, grey levels
+    // The input was probably mostly part (see the header comment): do not take an empty mask,
+    // or any mask, as evidence of free belt.
+    bool belt_doubtful = false;
+    std::string belt_doubt;       // why
 };
 
 class Segmenter {
@@ -42,11 +69,25 @@ public:
     // Throws std::invalid_argument on an empty image or an unsupported type.
     Segmentation segment(const cv::Mat& image) const;
 
+    // The per-frame half of segment(): belt model, polarity, threshold (same exceptions).
+    BeltModel fitBelt(const cv::Mat& image) const;
+    // The mask of `window` (CV_8U, window-sized), thresholded with `belt` fitted on this same
+    // image: equal to segment(image).mask(window), pixel for pixel. Throws
+    // std::invalid_argument when the image is not the size `belt` was fitted on or the window
+    // is empty or not inside the image.
+    cv::Mat maskInWindow(const cv::Mat& image, const BeltModel& belt,
+                         const cv::Rect& window) const;
+
     const SegmenterSettings& settings() const { return settings_; }
 
 private:
+    BeltModel fitBeltOnGrey(const cv::Mat& grey) const;
+    cv::Size modelSize(const cv::Size& image) const;  // of the image the surface is fitted on
+
     SegmenterSettings settings_;
     cv::Mat reference_;  // CV_32F grey
+    cv::Mat reference_small_;  // the reference at modelSize, made once
+    double reference_mean_ = 0;
 };
 
 // Converts 8-bit or 16-bit, 1/3/4-channel input to CV_8UC1 grey; throws with the type it got.

@@ -1,0 +1,145 @@
+// Segmenter's split into a per-frame belt model (fitBelt) and window masks (maskInWindow): a
+// window's mask is the whole frame's there, bit for bit; and an input that is mostly part is
+// flagged (belt_doubtful) instead of coming back as a plain empty mask (issue 6).
+#include <QtTest>
+
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/Segmenter.h"
+
+using namespace visguide;
+
+namespace {
+// A belt at `belt` grey with a lighting gradient, `parts` (rectangles and discs) at `part`
+// grey, Gaussian noise; the empty belt alone with its own noise when `empty`.
+cv::Mat synthetic(double belt, double part, double gradient, unsigned seed, bool empty = false) {
+    cv::Mat img(512, 640, CV_32F);
+    for (int y = 0; y < img.rows; ++y)
+        for (int x = 0; x < img.cols; ++x)
+            img.at<float>(y, x) = static_cast<float>(
+                belt * (1 + gradient * (2.0 * x / img.cols - 1)));
+    if (!empty) {
+        const cv::Scalar p(part);
+        cv::rectangle(img, cv::Rect(40, 30, 120, 50), p, cv::FILLED);
+        cv::rectangle(img, cv::Rect(162, 30, 60, 50), p, cv::FILLED);  // touching, 2 px gap
+        cv::circle(img, cv::Point(400, 300), 45, p, cv::FILLED, cv::LINE_AA);
+        cv::circle(img, cv::Point(470, 300), 24, p, cv::FILLED, cv::LINE_AA);
+        cv::rectangle(img, cv::Rect(560, 440, 80, 72), p, cv::FILLED);  // in the corner
+        // A part larger than any window around it: 200 x 160 px.
+        cv::rectangle(img, cv::Rect(0, 330, 200, 160), p, cv::FILLED);
+    }
+    cv::Mat noise(img.size(), CV_32F);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 1.5);
+    img += noise;
+    cv::Mat out;
+    img.convertTo(out, CV_8U);
+    return out;
+}
+
+std::vector<cv::Rect> windows(const cv::Size& size) {
+    std::vector<cv::Rect> out = {cv::Rect(0, 0, size.width, size.height), cv::Rect(0, 0, 1, 1),
+                                 cv::Rect(size.width - 1, size.height - 1, 1, 1)};
+    std::mt19937 rng(11);
+    for (int i = 0; i < 40; ++i) {
+        const int w = 1 + static_cast<int>(rng() % 300), h = 1 + static_cast<int>(rng() % 300);
+        const cv::Rect want(static_cast<int>(rng() % size.width) - w / 2,
+                            static_cast<int>(rng() % size.height) - h / 2, w, h);
+        const cv::Rect r = want & cv::Rect(0, 0, size.width, size.height);  // border-clipped
+        if (!r.empty()) out.push_back(r);
+    }
+    return out;
+}
+}  // namespace
+
+class SegmenterTest : public QObject {
+    Q_OBJECT
+private slots:
+    void windowMask_equalsFrameMask_data() {
+        QTest::addColumn<double>("belt");
+        QTest::addColumn<double>("part");
+        QTest::addColumn<double>("gradient");
+        QTest::addColumn<bool>("reference");
+        QTest::newRow("dark on bright, reference") << 200.0 << 60.0 << 0.0 << true;
+        QTest::newRow("dark on bright, gradient, polynomial") << 200.0 << 60.0 << 0.25 << false;
+        QTest::newRow("bright on dark, gradient, reference") << 50.0 << 190.0 << 0.2 << true;
+        QTest::newRow("bright on dark, polynomial") << 50.0 << 190.0 << 0.0 << false;
+        QTest::newRow("low contrast, polynomial") << 150.0 << 120.0 << 0.1 << false;
+    }
+    void windowMask_equalsFrameMask() {
+        QFETCH(double, belt);
+        QFETCH(double, part);
+        QFETCH(double, gradient);
+        QFETCH(bool, reference);
+        const cv::Mat frame = synthetic(belt, part, gradient, 1);
+        Segmenter segmenter;
+        if (reference) segmenter.setReference(synthetic(belt, part, gradient, 2, true));
+        const Segmentation whole = segmenter.segment(frame);
+        QVERIFY(cv::countNonZero(whole.mask) > 0);
+        QVERIFY(!whole.belt_doubtful);
+        const BeltModel model = segmenter.fitBelt(frame);
+        QCOMPARE(model.polarity, whole.polarity);
+        QCOMPARE(model.part_contrast, whole.part_contrast);
+        for (const cv::Rect& w : windows(frame.size())) {
+            const cv::Mat m = segmenter.maskInWindow(frame, model, w);
+            QCOMPARE(m.size(), w.size());
+            cv::Mat differ;
+            cv::compare(m, whole.mask(w), differ, cv::CMP_NE);
+            QVERIFY2(cv::countNonZero(differ) == 0,
+                     qPrintable(QString("window %1x%2 at (%3, %4): %5 pixels differ")
+                                    .arg(w.width).arg(w.height).arg(w.x).arg(w.y)
+                                    .arg(cv::countNonZero(differ))));
+        }
+    }
+
+    // Regression (issue 6): a window cut by the border, mostly covered by a part, segmented on
+    // its own. The belt level locks onto the part; the result must be flagged.
+    void mostlyPartInput_isFlagged_notSilentlyEmpty_regression_issue6() {
+        const cv::Mat frame = synthetic(200, 60, 0.0, 3);
+        const cv::Mat empty = synthetic(200, 60, 0.0, 4, true);
+        const cv::Rect mostly_part(0, 320, 190, 180);  // inside the 200 x 160 part, rim of belt
+        const cv::Rect all_part(10, 340, 150, 130);     // wholly inside it
+        for (const cv::Rect& r : {mostly_part, all_part}) {
+            Segmenter with_reference;
+            with_reference.setReference(empty(r).clone());
+            const Segmentation s = with_reference.segment(frame(r).clone());
+            QVERIFY2(s.belt_doubtful, qPrintable(QString("%1x%2").arg(r.width).arg(r.height)));
+            QVERIFY(!s.belt_doubt.empty());
+            QVERIFY(with_reference.fitBelt(frame(r).clone()).belt_doubtful);
+        }
+        // Without a reference, the parts' known polarity gives it away where some belt shows.
+        SegmenterSettings dark_parts;
+        dark_parts.expected_polarity = -1;
+        const Segmentation s = Segmenter(dark_parts).segment(frame(mostly_part).clone());
+        QVERIFY(s.belt_doubtful);
+        // The whole frame, mostly belt, is not doubted, with or without the reference.
+        Segmenter whole;
+        QVERIFY(!Segmenter(dark_parts).segment(frame).belt_doubtful);
+        whole.setReference(empty);
+        QVERIFY(!whole.segment(frame).belt_doubtful);
+        QVERIFY(!whole.segment(empty).belt_doubtful);  // an empty belt is no doubt either
+        QCOMPARE(cv::countNonZero(whole.segment(empty).mask), 0);
+    }
+
+    void maskInWindow_badArguments_throw() {
+        const cv::Mat frame = synthetic(200, 60, 0.0, 5);
+        const Segmenter segmenter;
+        const BeltModel model = segmenter.fitBelt(frame);
+        QVERIFY_EXCEPTION_THROWN(segmenter.maskInWindow(frame, model, cv::Rect(-1, 0, 10, 10)),
+                                 std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(segmenter.maskInWindow(frame, model, cv::Rect(0, 0, 0, 10)),
+                                 std::invalid_argument);
+        cv::Mat half;
+        cv::resize(frame, half, cv::Size(frame.cols / 2, frame.rows / 2));
+        QVERIFY_EXCEPTION_THROWN(segmenter.maskInWindow(half, model, cv::Rect(0, 0, 10, 10)),
+                                 std::invalid_argument);
+        SegmenterSettings bad;
+        bad.expected_polarity = 2;
+        QVERIFY_EXCEPTION_THROWN(Segmenter{bad}, std::invalid_argument);
+    }
+};
+
+QTEST_GUILESS_MAIN(SegmenterTest)
+#include "SegmenterTest.moc"
