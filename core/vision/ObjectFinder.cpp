@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vision/CandidateArbiter.h"
@@ -198,7 +199,23 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
             const short* dx = gx.ptr<short>(y);
             const short* dy = gy.ptr<short>(y);
             float* g = L.grad.ptr<float>(y);
-            for (int x = 0; x < L.grey.cols; ++x) {
+            int x = 0;
+#if CV_SIMD128
+            // The same float operations as the loop below, four pixels at a time.
+            const cv::v_float32x4 minV = cv::v_setall_f32(minSquared), one = cv::v_setall_f32(1.0f),
+                                  zero = cv::v_setzero_f32();
+            for (; x + 4 <= L.grey.cols; x += 4) {
+                const cv::v_float32x4 fx = cv::v_cvt_f32(cv::v_load_expand(dx + x));
+                const cv::v_float32x4 fy = cv::v_cvt_f32(cv::v_load_expand(dy + x));
+                const cv::v_float32x4 m2 = fx * fx + fy * fy;
+                const cv::v_float32x4 inv = cv::v_select(m2 > minV, one / cv::v_sqrt(m2), zero);
+                cv::v_float32x4 lo, hi;
+                cv::v_zip(fx * inv, fy * inv, lo, hi);
+                cv::v_store(g + 2 * x, lo);
+                cv::v_store(g + 2 * x + 4, hi);
+            }
+#endif
+            for (; x < L.grey.cols; ++x) {
                 const float fx = dx[x], fy = dy[x];
                 const float m2 = fx * fx + fy * fy;
                 const float inv = m2 > minSquared ? 1.0f / std::sqrt(m2) : 0.0f;
