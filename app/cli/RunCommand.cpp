@@ -47,6 +47,8 @@ nlohmann::json toJson(const RunReport& r) {
         {"picks_per_min", r.picks_per_min},
         {"robot_limit_picks_per_min", r.robot_limit_picks_per_min},
         {"arrivals_per_min", r.arrival_per_min},
+        {"offered_per_min", r.offered_per_min},
+        {"picks_per_min_ceiling", r.picks_per_min_ceiling},
         {"sim_speedup", r.sim_speedup},
         {"sim_speedup_cpu", r.sim_speedup_cpu},
         {"sim_time_s", r.sim_time_s},
@@ -54,6 +56,8 @@ nlohmann::json toJson(const RunReport& r) {
         {"wall_time_s", r.wall_time_s},
         {"images", r.images},
         {"vision_ms_per_image", r.vision_ms_per_image},
+        {"find_ms_per_image", r.find_ms_per_image},
+        {"clear_grip_ms_per_image", r.clear_grip_ms_per_image},
         {"servo_converged_share", r.servo_converged_share},
         {"settings",
          {{"seed", r.seed},
@@ -123,7 +127,8 @@ int runRun(const CommandLine& args) {
               << r.grasp_error_max_mm << "\n"
               << "cycle time (s):         " << r.cycle_time_s << "\n"
               << "picks per minute:       " << r.picks_per_min << " (robot allows "
-              << r.robot_limit_picks_per_min << ", offered " << r.arrival_per_min << ")\n"
+              << r.robot_limit_picks_per_min << ", offered " << r.offered_per_min
+              << " (--rate " << r.arrival_per_min << " free-standing, plus the touching))\n"
               << "simulation speed-up:    " << r.sim_speedup << "x real time (" << r.sim_time_s
               << " s of belt in " << r.wall_time_s << " s; " << r.sim_speedup_cpu
               << "x by processor time, " << r.cpu_time_s << " s)\n";

@@ -8,13 +8,12 @@
 #include <stdexcept>
 
 #include "camera/SceneRenderer.h"
+#include "cell/ClearGripWindow.h"
 #include "cell/Conveyor.h"
 #include "cell/FingerCollisionCheck.h"
 #include "cell/PartArrivalGenerator.h"
 #include "cell/PartTracker.h"
 #include "cell/PolygonGeometry.h"
-#include "grasp/ClearGripImage.h"
-#include "grasp/ClearGripTest.h"
 #include "grasp/GraspFrames.h"
 #include "robot/JointMotion.h"
 #include "robot/StraightMotion.h"
@@ -123,48 +122,12 @@ RunReport PickingCell::run() {
     // How far from C a finger of any grip of a class can reach (mm): the clear-grip test only
     // needs the mask that far around the instance.
     std::map<std::string, double> reach_mm;
-    for (const auto& [name, w] : cfg.class_mix) {
-        double r = 0;
-        for (const Grip& g : taught[name]->grips)
-            for (const FingerShape& f : g.fingers)
-                r = std::max(r, std::hypot(g.gs.x_off, g.gs.y_off) +
-                                    std::hypot(g.opening_mm / 2 + f.width_mm, f.height_mm / 2) +
-                                    g.safety_margin_mm + 5);
-        reach_mm[name] = r;
-    }
-    const cv::Rect image_rect(0, 0, cell_.camera.width, cell_.camera.height);
+    for (const auto& [name, w] : cfg.class_mix) reach_mm[name] = ClearGripWindow::reachMm(taught[name]->grips);
     Segmenter segmenter;
     segmenter.setReference(empty_belt);
-    // The clear-grip test of one instance on the foreground mask of a window around it. The
-    // window is clipped by the image only, so a finger outside it is outside the image too.
-    // The mask is cut from the whole frame's segmentation, never segmented from the window
-    // alone: the segmenter fits the belt level assuming belt covers most of its input, and a
-    // window cut by the image border around touching parts can be mostly part; its belt level
-    // then locks onto the parts, the mask comes out empty and every grip is called clear
-    // (run --parts 5000 --seed 7 --touching 0.25: one collision, part 4505, from such a mask).
-    auto clearGripOf = [&](const cv::Mat& frame_mask, const TaughtClass& tc,
-                           const Instance& inst) {
-        const double half_px = reach_mm.at(tc.name) / calib.mmPerPixel() + 4;
-        const cv::Rect want(static_cast<int>(std::floor(inst.u - half_px)),
-                            static_cast<int>(std::floor(inst.v - half_px)),
-                            static_cast<int>(std::ceil(2 * half_px)) + 1,
-                            static_cast<int>(std::ceil(2 * half_px)) + 1);
-        const cv::Rect roi = want & image_rect;
-        const cv::Mat mask = frame_mask(roi).clone();
-        const ClearGripImage cgi(mask, calib.mmPerPixel());
-        // The same calibration seen from the window's pixel origin.
-        Calibration calib_roi = calib;
-        Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
-        T(0, 2) = roi.x;
-        T(1, 2) = roi.y;
-        calib_roi.H_base_px = calib.H_base_px * T;
-        calib_roi.image_width = roi.width;
-        calib_roi.image_height = roi.height;
-        const Eigen::Vector2d uv(inst.u - roi.x, inst.v - roi.y);
-        const auto results = clearGripTests(cgi, calib_roi, tc.grips, calib_roi.pixelToVis(uv),
-                                            calib_roi.pixelAngleToVisDeg(uv, inst.angle_deg));
-        return firstClearGrip(results);
-    };
+    // The belt model comes from the whole frame, once per image; only the windows around the
+    // instances are thresholded (see ClearGripWindow for why a window is never segmented alone).
+    const ClearGripWindow clear_grip(segmenter, calib);
     const Grip& any_grip = cell_.classes.front().grips.front();
     ServoCell servo_cell{cell_.robot, cell_.robot, cell_.X_flange_tool, cell_.camera, calib,
                          any_grip.opening_mm / 2 + any_grip.fingers.front().width_mm / 2};
@@ -184,12 +147,42 @@ RunReport PickingCell::run() {
                            cell_.camera.height * cell_.camera.mmPerPixelAt(cell_.table_z) / 2;
     if (cfg.servo == ServoStructure::EndpointClosedLoop)
         window.downstream_mm = std::min(window.downstream_mm, view_hi - 20);
-    const InterceptionPlanner planner(window, conveyor.direction(), conveyor.speed(),
-                                      [&](const Location&, const Location& to) {
-                                          return jointTime(q, to);
-                                      });
+    // Checks the window once (planFrom makes a planner per start state).
+    (void)InterceptionPlanner(window, conveyor.direction(), conveyor.speed(),
+                              [&](const Location&, const Location& to) { return jointTime(q, to); });
     auto encoderTravel = [&](double t) {
         return conveyor.travelFromCount(conveyor.encoderCountAt(t));
+    };
+    // How long the tool stays with a part after meeting it (servo down, close, depart): the
+    // part must still be inside the window then. Measured: 0.24 s servo + 0.18 s close and
+    // depart at 100% speed.
+    constexpr double kDwellS = 0.45;
+    // The interception of track `id`'s grip from joints q_from at time t_from.
+    auto planFrom = [&](int id, double t_from, const JointVector& q_from) {
+        const TrackInfo& ti = info[id];
+        const Grip& grip = taught.at(tracker.find(id)->class_name)->grips.at(
+            static_cast<size_t>(ti.grip));
+        const Location X_obj_tool = gripTrans(grip.gs);
+        auto approach = [&](double time) {
+            const Location X_vis_C = tracker.predict(id, encoderTravel(time));
+            return (X_base_vis *
+                    instanceObjectFrame(grip.gs, X_vis_C.translation().head<2>(),
+                                        X_vis_C.headingDeg()) *
+                    X_obj_tool)
+                .shift(0, 0, cfg.approach_height_mm);
+        };
+        const InterceptionPlanner from(window, conveyor.direction(), conveyor.speed(),
+                                       [&](const Location&, const Location& to) {
+                                           return jointTime(q_from, to);
+                                       });
+        return from.plan(t_from, forwardKinematics(robot, q_from, cell_.X_flange_tool), approach,
+                         kDwellS);
+    };
+    // The class's bin: its place location, in joints reached from q_near.
+    auto binJoints = [&](const std::string& class_name, const JointVector& q_near) {
+        const int bin = static_cast<int>(std::distance(taught.begin(), taught.find(class_name)));
+        const Location X_bin = Location::trans(290, 40 + 90.0 * bin, 40, 0, 180, 0);
+        return inverseKinematics(robot, X_bin, arm, cell_.X_flange_tool, &q_near);
     };
 
     RunReport rep;
@@ -209,7 +202,11 @@ RunReport PickingCell::run() {
     double grasp_err_sum = 0;
     int grasps = 0, converged = 0;
     double cycle_sum = 0;
-    double vision_ms = 0;
+    double vision_ms = 0, find_ms = 0, clear_grip_ms = 0, render_ms = 0;
+    auto msSince = [](std::chrono::steady_clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+            .count();
+    };
     CellTally tally;
 
     auto partPose = [&](const PartArrival& a, double t) {
@@ -248,11 +245,16 @@ RunReport PickingCell::run() {
         RenderSettings rs = cell_.render;
         rs.seed = cell_.render.seed + static_cast<std::uint64_t>(k);
         renderer.setSettings(rs);
+        const auto r0 = std::chrono::steady_clock::now();
         const RenderResult frame = renderer.renderWithTruth(scene);
+        render_ms += msSince(r0);
+        rep.images_processed++;
         const auto v0 = std::chrono::steady_clock::now();
         const FindResult found = finder.find(frame.image);
+        find_ms += msSince(v0);
         const double travel = encoderTravel(t);
-        cv::Mat frame_mask;  // segmented on the first instance that needs a clear-grip test
+        BeltModel belt;  // fitted on the first instance that needs a clear-grip test
+        bool belt_fitted = false;
         std::vector<int> decided;  // per instance, for the live view
         for (const Instance& inst : found.instances) {
             decided.push_back(-2);
@@ -269,8 +271,14 @@ RunReport PickingCell::run() {
             const Track* tr = tracker.find(id);
             if (tr->travel_mm == travel) {  // this sighting is the track's fix: decide on it
                 if (cfg.clear_grip_test) {
-                    if (frame_mask.empty()) frame_mask = segmenter.segment(frame.image).mask;
-                    ti.grip = clearGripOf(frame_mask, tc, inst);
+                    const auto c0 = std::chrono::steady_clock::now();
+                    if (!belt_fitted) {
+                        belt = segmenter.fitBelt(frame.image);
+                        belt_fitted = true;
+                        if (belt.belt_doubtful) rep.doubtful_belt_images++;
+                    }
+                    ti.grip = clear_grip.firstClear(frame.image, belt, tc.grips, reach_mm.at(tc.name), inst);
+                    clear_grip_ms += msSince(c0);
                 } else {
                     ti.grip = 0;  // the first taught grip, unchecked
                 }
@@ -347,7 +355,12 @@ RunReport PickingCell::run() {
             }
             continue;
         }
-        // The robot is free at t_robot: most downstream pending track first.
+        // The robot is free at t_robot: earliest deadline first -- the most downstream pending
+        // track leaves the window first -- skipping (as missed, at no cost) a track that can
+        // no longer be met in time, in favour of the next one that can. (A one-step lookahead,
+        // picking among the first four reachable tracks the one whose pick leaves the most of
+        // the others reachable, gained at most 1 pick in 300 at 100 and 150 mm/s: the misses
+        // come from bursts of arrivals beyond the robot's rate, not from the order.)
         const double t = t_robot;
         const double travel_now = encoderTravel(t);
         std::vector<std::pair<double, int>> order;
@@ -373,6 +386,11 @@ RunReport PickingCell::run() {
                     ti.outcome = Outcome::Skipped;
                 continue;
             }
+            const Interception icpt = planFrom(id, t, q);
+            if (!icpt.feasible) {
+                ti.outcome = Outcome::Missed;
+                continue;
+            }
             const Track& tr = *tracker.find(id);
             const TaughtClass& tc = *taught.at(tr.class_name);
             const Grip& grip = tc.grips.at(static_cast<size_t>(ti.grip));
@@ -382,17 +400,6 @@ RunReport PickingCell::run() {
                 return instanceObjectFrame(grip.gs, X_vis_C.translation().head<2>(),
                                            X_vis_C.headingDeg());
             };
-            auto approach = [&](double time) {
-                return (X_base_vis * X_vis_obj(time) * X_obj_tool)
-                    .shift(0, 0, cfg.approach_height_mm);
-            };
-            const double dwell = 0.45;
-            const Interception icpt = planner.plan(t, forwardKinematics(robot, q, cell_.X_flange_tool),
-                                                   approach, dwell);
-            if (!icpt.feasible) {
-                ti.outcome = Outcome::Missed;
-                continue;
-            }
             // Execute: move to the approach point, servo down with the belt, close.
             JointVector q_app;
             try {
@@ -483,10 +490,7 @@ RunReport PickingCell::run() {
                                                  cfg.approach_height_mm);
             const StraightMotion depart(robot, sr.q, X_depart, arm, cell_.X_flange_tool,
                                         cfg.robot_speed_percent);
-            const int bin = static_cast<int>(std::distance(taught.begin(), taught.find(tr.class_name)));
-            const Location X_bin = Location::trans(290, 40 + 90.0 * bin, 40, 0, 180, 0);
-            const JointVector q_bin =
-                inverseKinematics(robot, X_bin, arm, cell_.X_flange_tool, &depart.to());
+            const JointVector q_bin = binJoints(tr.class_name, depart.to());
             const double to_bin = JointMotion(robot, depart.to(), q_bin, cfg.robot_speed_percent).duration();
             over_belt.push_back({icpt.t_meet, t_close + depart.duration(), fingers});
             if (over_belt.size() > 8) over_belt.erase(over_belt.begin());
@@ -529,12 +533,27 @@ RunReport PickingCell::run() {
     rep.grasp_error_mean_mm = grasps ? grasp_err_sum / grasps : 0;
     rep.cycle_time_s = grasps ? cycle_sum / grasps : 0;
     rep.robot_limit_picks_per_min = rep.cycle_time_s > 0 ? 60.0 / rep.cycle_time_s : 0;
-    const double first_arrival_t = conveyor.timeAtTravel(
-        arrivals.empty() ? 0 : arrivals.front().arrival_travel_mm);
-    const double span = std::max(1e-9, t_robot - first_arrival_t);
-    rep.picks_per_min = rep.picked * 60.0 / span;
+    // The arrival stream's belt time: parts x the mean gap between arrivals (touching parts
+    // arrive with no gap of their own, so the stream is denser than the configured rate).
+    double first_arrival = std::numeric_limits<double>::infinity(), last_arrival = -first_arrival;
+    for (const PartArrival& a : arrivals) {
+        first_arrival = std::min(first_arrival, conveyor.timeAtTravel(a.arrival_travel_mm));
+        last_arrival = std::max(last_arrival, conveyor.timeAtTravel(a.arrival_travel_mm));
+    }
+    const double stream_s =
+        arrivals.size() > 1
+            ? (last_arrival - first_arrival) * arrivals.size() / (arrivals.size() - 1.0)
+            : 60.0 / cfg.rate_per_min;
+    rep.offered_per_min = arrivals.size() * 60.0 / std::max(1e-9, stream_s);
+    rep.picks_per_min = rep.picked * 60.0 / std::max(1e-9, stream_s);
     rep.servo_converged_share = grasps ? double(converged) / grasps : 0;
+    rep.picks_per_min_ceiling = rep.robot_limit_picks_per_min > 0
+                                    ? std::min(rep.offered_per_min, rep.robot_limit_picks_per_min)
+                                    : rep.offered_per_min;
     rep.vision_ms_per_image = rep.images ? vision_ms / rep.images : 0;
+    rep.find_ms_per_image = rep.images ? find_ms / rep.images : 0;
+    rep.clear_grip_ms_per_image = rep.images ? clear_grip_ms / rep.images : 0;
+    rep.render_ms_per_image = rep.images ? render_ms / rep.images : 0;
     rep.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     rep.sim_speedup = rep.wall_time_s > 0 ? rep.sim_time_s / rep.wall_time_s : 0;

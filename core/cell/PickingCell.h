@@ -29,7 +29,11 @@ struct PickingCellConfig {
     double calib_error_mm = 0;                // to.cam off by this at run time
     double rate_per_min = 50;                 // offered arrivals
     std::map<std::string, double> class_mix;  // empty: all taught classes, equal weights
-    WorkspaceWindow window{0, 330};           // along the belt (base y)
+    // Along the belt (base y). Downstream to 450 mm (at most 690 mm from the base, of the
+    // s800's 800 mm reach): at 100 mm/s and touching 0.25 (65 parts/min offered against ~70
+    // the motion allows) a 330 mm window missed 29 of 300 parts in bursts of arrivals, 450 mm
+    // 17 (550 mm: 13, near full stretch). ECL keeps its grasps inside the camera's view anyway.
+    WorkspaceWindow window{0, 450};
     // An image every 180 mm of travel (0.7 of the 256 mm view along the belt): every part up to
     // 76 mm across is wholly in view in at least one image, with fewer images than at FOV/2.
     double trigger_mm = 180;

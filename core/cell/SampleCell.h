@@ -3,8 +3,9 @@
 //
 // Layout (base frame, mm): the belt runs along +y through x = 450 at table height 0; the
 // camera of the samples, CameraModel::downLooking(450, 0, 0, 800, 0.25), sees y in [-128, 128];
-// the robot (Cobra s800, TOOL 150 mm below the flange) picks in a window from y = 0 to y = 330,
-// so that a grasp can also be seen by the camera (ECL) in the downstream half of the view.
+// the robot (Cobra s800, TOOL 150 mm below the flange) picks in a window from y = 0 to y = 450
+// (PickingCellConfig::window), which starts in the downstream half of the view so that a grasp
+// can also be seen by the camera (ECL keeps to y <= 108).
 //
 // Without a model database the classes are made here the way an operator would: a recognition
 // model trained from one rendered image of the part alone (ShapeModel::train), and each grip

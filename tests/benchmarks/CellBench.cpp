@@ -12,10 +12,24 @@ using namespace visguide;
 
 namespace {
 void print(const char* what, const RunReport& r) {
-    std::printf("%-34s parts %4d  picked %4d  collisions %d  images %4d  vision %6.1f ms/img  "
-                "sim %7.1f s  wall %6.1f s  cpu %6.1f s  speed-up %5.1fx wall, %5.1fx cpu\n",
-                what, r.parts, r.picked, r.collisions, r.images, r.vision_ms_per_image,
-                r.sim_time_s, r.wall_time_s, r.cpu_time_s, r.sim_speedup, r.sim_speedup_cpu);
+    std::printf("%-34s parts %4d  picked %4d  collisions %d  images %4d  sim %7.1f s  wall %6.1f s"
+                "  cpu %6.1f s  speed-up %5.1fx wall, %5.1fx cpu\n",
+                what, r.parts, r.picked, r.collisions, r.images, r.sim_time_s, r.wall_time_s,
+                r.cpu_time_s, r.sim_speedup, r.sim_speedup_cpu);
+    // Per image taken (empty-belt images included), wall clock: vision = find + clear-grip.
+    const double per_image_s = r.images ? r.wall_time_s * 1000.0 / r.images : 0;
+    std::printf("%-34s per image: vision %6.1f ms (find %6.1f, clear-grip %5.2f), render %5.1f,"
+                " rest %5.1f ms; %d of %d images had parts\n",
+                "", r.vision_ms_per_image, r.find_ms_per_image, r.clear_grip_ms_per_image,
+                r.render_ms_per_image,
+                per_image_s - r.vision_ms_per_image - r.render_ms_per_image, r.images_processed,
+                r.images);
+    // What the run would take with vision (ObjectFinder) costing nothing: this code's share.
+    const double wall_without_find = r.wall_time_s - r.find_ms_per_image * r.images / 1000.0;
+    std::printf("%-34s speed-up without ObjectFinder's time: %5.1fx; with it at 25 ms/image:"
+                " %5.1fx\n",
+                "", wall_without_find > 0 ? r.sim_time_s / wall_without_find : 0,
+                r.sim_time_s / (wall_without_find + 0.025 * r.images_processed));
 }
 }  // namespace
 
