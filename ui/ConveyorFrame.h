@@ -25,8 +25,8 @@ struct ConveyorGrasp {
     double t_s = 0;
     int part_id = 0;
     QString class_name;
-    int grip_number = 0;    // from 1, as the operator numbers grips
-    QString outcome;        // "picked", "collision", "grasp_failed", "false_track", "repeat"
+    int grip_number = 0;  // from 1, as the operator numbers grips
+    QString outcome;      // "picked", "collision", "grasp_failed", "false_track", "repeat"
     double grasp_error_mm = 0;
     CellTally tally;
 };

@@ -13,7 +13,8 @@ namespace {
 QString tr(const char* text) { return QCoreApplication::translate("ConveyorFrameBuilder", text); }
 }  // namespace
 
-ConveyorFrameBuilder::ConveyorFrameBuilder(const SampleCell& cell, Calibration calib_believed, bool clear_grip_test)
+ConveyorFrameBuilder::ConveyorFrameBuilder(const SampleCell& cell, Calibration calib_believed,
+                                           bool clear_grip_test)
     : cell_(cell), calib_(std::move(calib_believed)), clear_grip_test_(clear_grip_test) {}
 
 ConveyorFrame ConveyorFrameBuilder::build(const CellEvent& ev) const {
@@ -30,9 +31,12 @@ ConveyorFrame ConveyorFrameBuilder::build(const CellEvent& ev) const {
         o.angle_deg = inst.angle_deg;
         o.picked = grip >= 0;
         o.blocked = grip == -1;
-        const QString head = QStringLiteral("%1 %2").arg(QString::fromStdString(inst.model)).arg(inst.score, 0, 'f', 2);
+        const QString head = QStringLiteral("%1 %2")
+                                 .arg(QString::fromStdString(inst.model))
+                                 .arg(inst.score, 0, 'f', 2);
         if (grip >= 0)
-            o.label = head + (clear_grip_test_ ? tr(" grip %1") : tr(" grip %1 unchecked")).arg(grip + 1);
+            o.label =
+                head + (clear_grip_test_ ? tr(" grip %1") : tr(" grip %1 unchecked")).arg(grip + 1);
         else if (grip == -1)
             o.label = head + tr(" no clear grip");
         else
@@ -46,8 +50,8 @@ ConveyorFrame ConveyorFrameBuilder::build(const CellEvent& ev) const {
             const TaughtClass& tc = cell_.taught(inst.model);
             const Grip& g = tc.grips.at(size_t(grip));
             const Eigen::Vector2d uv(inst.u, inst.v);
-            const Location X_vis_obj =
-                instanceObjectFrame(g.gs, calib_.pixelToVis(uv), calib_.pixelAngleToVisDeg(uv, inst.angle_deg));
+            const Location X_vis_obj = instanceObjectFrame(
+                g.gs, calib_.pixelToVis(uv), calib_.pixelAngleToVisDeg(uv, inst.angle_deg));
             for (const FingerQuad& q : projectFingers(fingerprintsInVis(g, X_vis_obj), calib_)) {
                 CameraOverlay::Finger fo;
                 for (const auto& c : q.uv) fo.corners_px << QPointF(c.x(), c.y());

@@ -14,7 +14,7 @@ struct SampleCell;
 namespace visguide::ui {
 
 class ConveyorFrameBuilder {
-public:
+  public:
     // `cell` must outlive the builder. `calib_believed` is the run's to.cam (SampleCell::
     // shiftedCalibration by the run's calibration error). Without the clear-grip test the cell
     // takes grip 1 unchecked, and the labels say so.
@@ -23,7 +23,7 @@ public:
     // `ev` must be an image event.
     ConveyorFrame build(const CellEvent& ev) const;
 
-private:
+  private:
     const SampleCell& cell_;
     Calibration calib_;
     bool clear_grip_test_;

@@ -49,7 +49,6 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
         return;
     }
     auto throttle = std::make_shared<FrameThrottle>(kMaxFramesPerSecond, 2);
-    throttle_ = throttle;
     launch([this, request, out, throttle](const std::atomic<bool>& cancel, const Report& report) {
         using Clock = std::chrono::steady_clock;
         CellTally latest;
@@ -57,8 +56,9 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
             const std::shared_ptr<const SampleCell> cell = sampleCell();
             if (cancel.load()) throw RunCancelled{};
             PickingCellConfig cfg = request.cellConfig();
-            const ConveyorFrameBuilder builder(*cell, SampleCell::shiftedCalibration(cell->calib, cfg.calib_error_mm),
-                                               cfg.clear_grip_test);
+            const ConveyorFrameBuilder builder(
+                *cell, SampleCell::shiftedCalibration(cell->calib, cfg.calib_error_mm),
+                cfg.clear_grip_test);
             RunPacer pacer(request.pace);
             std::optional<CellEvent> held;  // the latest frame the throttle turned away
             Clock::time_point last_tally{};
@@ -73,7 +73,8 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
                     checkCancel();
                     const Clock::duration d = pacer.delayFor(t_s, Clock::now());
                     if (d <= Clock::duration::zero()) return;
-                    std::this_thread::sleep_for(std::min<Clock::duration>(d, std::chrono::milliseconds(20)));
+                    std::this_thread::sleep_for(
+                        std::min<Clock::duration>(d, std::chrono::milliseconds(20)));
                 }
             };
             auto postFrame = [&](const CellEvent& ev) {

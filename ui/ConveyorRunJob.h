@@ -21,22 +21,20 @@
 
 namespace visguide::ui {
 
-class FrameThrottle;
-
 struct ConveyorOutcome {
     bool ok = false;
     bool cancelled = false;
-    QString error;        // a refused setting, an engine error, or where the run was cancelled
-    RunReport report;     // valid when ok
-    CellTally tally;      // the last running tally (also of a cancelled run)
-    double t_s = 0;       // belt time of the last event
+    QString error;         // a refused setting, an engine error, or where the run was cancelled
+    RunReport report;      // valid when ok
+    CellTally tally;       // the last running tally (also of a cancelled run)
+    double t_s = 0;        // belt time of the last event
     int frames_shown = 0;  // frames sent to the GUI
     int images_seen = 0;   // image events the cell sent
 };
 
 class ConveyorRunJob : public BackgroundJob {
     Q_OBJECT
-public:
+  public:
     static constexpr double kMaxFramesPerSecond = 20;
 
     explicit ConveyorRunJob(QObject* parent = nullptr);
@@ -44,20 +42,19 @@ public:
 
     const ConveyorOutcome& outcome() const { return outcome_; }
 
-public slots:
+  public slots:
     // A bad setting is refused at once: outcome().error and finished(false), nothing started.
     void start(const visguide::ui::ConveyorRunRequest& request);
 
-signals:
+  signals:
     void frameReady(const visguide::ui::ConveyorFrame& frame);
     void graspMade(const visguide::ui::ConveyorGrasp& grasp);
     void tallyChanged(const visguide::CellTally& tally, double t_s);
 
-private:
+  private:
     void collect() override;
 
     std::shared_ptr<ConveyorOutcome> pending_;
-    std::shared_ptr<FrameThrottle> throttle_;
     ConveyorOutcome outcome_;
 };
 

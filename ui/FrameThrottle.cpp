@@ -5,7 +5,8 @@
 namespace visguide::ui {
 
 FrameThrottle::FrameThrottle(double max_per_s, int max_in_flight)
-    : interval_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / std::max(max_per_s, 1e-3)))),
+    : interval_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(1.0 / std::max(max_per_s, 1e-3)))),
       max_in_flight_(std::max(1, max_in_flight)) {}
 
 bool FrameThrottle::admit(Clock::time_point now) {

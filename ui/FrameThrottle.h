@@ -13,7 +13,7 @@
 namespace visguide::ui {
 
 class FrameThrottle {
-public:
+  public:
     using Clock = std::chrono::steady_clock;
 
     explicit FrameThrottle(double max_per_s = 20, int max_in_flight = 2);
@@ -27,7 +27,7 @@ public:
     int inFlight() const { return in_flight_.load(); }
     Clock::duration interval() const { return interval_; }
 
-private:
+  private:
     Clock::duration interval_;
     int max_in_flight_;
     std::atomic<int> in_flight_{0};

@@ -10,7 +10,7 @@
 namespace visguide::ui {
 
 class RunPacer {
-public:
+  public:
     using Clock = std::chrono::steady_clock;
 
     // pace 1: real time; k > 1: k times faster than the belt; 0 (or below): unpaced.
@@ -24,7 +24,7 @@ public:
     // already due.
     Clock::duration delayFor(double t_s, Clock::time_point now) const;
 
-private:
+  private:
     double pace_;
     Clock::time_point start_{};
 };

@@ -15,7 +15,12 @@ if(TARGET visguide-studio)
            COMMAND visguide-studio --db ${CMAKE_CURRENT_BINARY_DIR}/screenshot-models.db
                    --screenshot ${PROJECT_BINARY_DIR}/screenshots/visguide-studio.png)
   add_test(NAME StudioBadOptionCli COMMAND visguide-studio --no-such-option)
-  set_tests_properties(StudioScreenshotCli StudioBadOptionCli PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS ui TIMEOUT 120)
-  set_tests_properties(StudioBadOptionCli PROPERTIES WILL_FAIL TRUE)
+  # The conveyor page's screenshot (resources/screenshots/conveyor-live.png): a short live run.
+  add_test(NAME StudioConveyorScreenshotCli
+           COMMAND visguide-studio --db ${CMAKE_CURRENT_BINARY_DIR}/screenshot-conveyor.db
+                   --screenshot ${PROJECT_BINARY_DIR}/screenshots/conveyor-live.png --page conveyor)
+  add_test(NAME StudioBadPageCli COMMAND visguide-studio --screenshot x.png --page no-such-page)
+  set_tests_properties(StudioScreenshotCli StudioBadOptionCli StudioConveyorScreenshotCli
+    StudioBadPageCli PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS ui TIMEOUT 120)
+  set_tests_properties(StudioBadOptionCli StudioBadPageCli PROPERTIES WILL_FAIL TRUE)
 endif()

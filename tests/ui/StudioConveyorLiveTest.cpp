@@ -16,7 +16,7 @@ using namespace std::chrono_literals;
 
 class StudioConveyorLiveTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void request_badSetting_isRefusedNamingIt_data() {
         QTest::addColumn<QString>("field");
         QTest::addColumn<double>("value");
@@ -84,7 +84,8 @@ private slots:
         RunPacer pacer(pace);
         const auto t0 = RunPacer::Clock::now();
         pacer.start(t0);
-        const auto now = t0 + std::chrono::duration_cast<RunPacer::Clock::duration>(std::chrono::duration<double>(elapsed_s));
+        const auto now = t0 + std::chrono::duration_cast<RunPacer::Clock::duration>(
+                                  std::chrono::duration<double>(elapsed_s));
         const double delay = std::chrono::duration<double>(pacer.delayFor(t_s, now)).count();
         QVERIFY2(qAbs(delay - expected_delay_s) < 1e-6, qPrintable(QString::number(delay)));
     }
@@ -93,8 +94,8 @@ private slots:
         FrameThrottle th(20, 2);
         QCOMPARE(std::chrono::duration<double>(th.interval()).count(), 0.05);
         const auto t0 = FrameThrottle::Clock::now();
-        QVERIFY(th.admit(t0));           // the first frame always
-        QVERIFY(!th.admit(t0 + 10ms));   // sooner than 1/20 s
+        QVERIFY(th.admit(t0));          // the first frame always
+        QVERIFY(!th.admit(t0 + 10ms));  // sooner than 1/20 s
         QVERIFY(th.admit(t0 + 50ms));
         QCOMPARE(th.inFlight(), 2);
         QVERIFY(!th.admit(t0 + 200ms));  // two still waiting in the GUI's queue
@@ -104,7 +105,7 @@ private slots:
         th.delivered();
         th.delivered();
         QCOMPARE(th.inFlight(), 0);
-        th.force(t0 + 300ms);            // the run's last frame, whatever the rate
+        th.force(t0 + 300ms);  // the run's last frame, whatever the rate
         QCOMPARE(th.inFlight(), 1);
         QVERIFY(!th.admit(t0 + 320ms));  // and it counts for the interval
     }
@@ -157,8 +158,9 @@ private slots:
         QCOMPARE(raw(ConveyorCounterModel::PicksPerMin).toDouble(), 21.25);
         QCOMPARE(shown(ConveyorCounterModel::CycleTime), QStringLiteral("1.23"));
         QCOMPARE(shown(ConveyorCounterModel::SimSpeedup), QStringLiteral("14.6"));
-        QCOMPARE(m.index(ConveyorCounterModel::Skipped, ConveyorCounterModel::Name).data().toString(),
-                 QStringLiteral("Skipped (no clear grip)"));
+        QCOMPARE(
+            m.index(ConveyorCounterModel::Skipped, ConveyorCounterModel::Name).data().toString(),
+            QStringLiteral("Skipped (no clear grip)"));
 
         m.clear();
         QVERIFY(!m.hasReport());

@@ -3,10 +3,11 @@
 // while the GUI thread keeps ticking, the counters shown at the end are the RunReport's, Cancel
 // stops a long run, real-time play holds frames to belt time, and a bad setting is refused with
 // a message. Screenshots go to VISGUIDE_BINARY_DIR/screenshots/ for review.
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QProgressBar>
@@ -50,10 +51,20 @@ class StudioConveyorPageTest : public QObject {
     }
     // The value the counter table shows, and its raw number.
     QString shown(ConveyorCounterModel::Counter c) const {
-        return page()->counterTable()->model()->index(c, ConveyorCounterModel::Value).data().toString();
+        return page()
+            ->counterTable()
+            ->model()
+            ->index(c, ConveyorCounterModel::Value)
+            .data()
+            .toString();
     }
     double raw(ConveyorCounterModel::Counter c) const {
-        return page()->counterTable()->model()->index(c, ConveyorCounterModel::Value).data(Qt::UserRole).toDouble();
+        return page()
+            ->counterTable()
+            ->model()
+            ->index(c, ConveyorCounterModel::Value)
+            .data(Qt::UserRole)
+            .toDouble();
     }
     void shot(const QString& name) {
         const QString dir = QStringLiteral(VISGUIDE_BINARY_DIR) + "/screenshots";
@@ -62,7 +73,7 @@ class StudioConveyorPageTest : public QObject {
         QVERIFY(w_->grab().save(dir + "/studio-" + name + ".png"));
     }
 
-private slots:
+  private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
         QVERIFY(dir_.isValid());
@@ -95,7 +106,8 @@ private slots:
         QCOMPARE(started.count(), 0);
         QVERIFY(!done.first().first().toBool());
         QVERIFY(!page()->job()->isRunning());
-        QVERIFY2(page()->messageLabel()->text().startsWith("Refused: Belt speed"), qPrintable(page()->messageLabel()->text()));
+        QVERIFY2(page()->messageLabel()->text().startsWith("Refused: Belt speed"),
+                 qPrintable(page()->messageLabel()->text()));
         QVERIFY(page()->startButton()->isEnabled());
         typeInto(page()->beltSpeedBox(), "100");
         QCOMPARE(page()->beltSpeedBox()->value(), 100.0);
@@ -124,10 +136,11 @@ private slots:
         const ConveyorOutcome& o = page()->job()->outcome();
         QVERIFY2(done.first().first().toBool(), qPrintable(o.error));
         const RunReport& r = o.report;
-        qInfo("8 parts: %d picked, %d collisions, %d grasp failed, %d skipped, %d missed, %d images; "
-              "%d frames shown of %d image events; %d GUI ticks; speed-up %.1f",
-              r.picked, r.collisions, r.grasp_failed, r.skipped_no_clear_grip, r.missed, r.images,
-              o.frames_shown, o.images_seen, ticks, r.sim_speedup);
+        qInfo(
+            "8 parts: %d picked, %d collisions, %d grasp failed, %d skipped, %d missed, %d images; "
+            "%d frames shown of %d image events; %d GUI ticks; speed-up %.1f",
+            r.picked, r.collisions, r.grasp_failed, r.skipped_no_clear_grip, r.missed, r.images,
+            o.frames_shown, o.images_seen, ticks, r.sim_speedup);
         QVERIFY2(ticks >= 10, qPrintable(QString::number(ticks)));
 
         // Frames reached the page's camera view, each one the cell's full camera image.
@@ -149,6 +162,29 @@ private slots:
         }
         QVERIFY(instances > 0);
         QCOMPARE(fingers, 2 * withGrip);  // the chosen grip's two fingerprints
+        // Drawn where the cell tested them: a chosen grip's finger windows cover only belt, so
+        // the frame is belt-bright under every fingerprint drawn (the parts image dark).
+        int fingersOnBelt = 0;
+        for (const QList<QVariant>& args : frames) {
+            const auto f = args.first().value<ConveyorFrame>();
+            const QImage grey = f.image.convertToFormat(QImage::Format_Grayscale8);
+            int darkest = 255, brightest = 0;
+            for (int v = 0; v < grey.height(); ++v)
+                for (int u = 0; u < grey.width(); ++u) {
+                    darkest = std::min<int>(darkest, grey.constScanLine(v)[u]);
+                    brightest = std::max<int>(brightest, grey.constScanLine(v)[u]);
+                }
+            for (const auto& finger : f.overlay.fingers) {
+                const QPoint c = finger.corners_px.boundingRect().center().toPoint();
+                QVERIFY(grey.rect().contains(c));
+                const int level = grey.constScanLine(c.y())[c.x()];
+                QVERIFY2(level > (darkest + brightest) / 2,
+                         qPrintable(QStringLiteral("finger at %1, %2 on grey %3 (frame %4..%5)")
+                                        .arg(c.x()).arg(c.y()).arg(level).arg(darkest).arg(brightest)));
+                ++fingersOnBelt;
+            }
+        }
+        QCOMPARE(fingersOnBelt, fingers);
         QCOMPARE(crossed, blocked);       // every "no clear grip" drawn crossed out
         const auto last = frames.last().first().value<ConveyorFrame>();
         QCOMPARE(page()->cameraView()->overlay().instances.size(), last.overlay.instances.size());
@@ -172,15 +208,48 @@ private slots:
         QCOMPARE(raw(ConveyorCounterModel::PicksPerMin), r.picks_per_min);
         QCOMPARE(raw(ConveyorCounterModel::CycleTime), r.cycle_time_s);
         QCOMPARE(raw(ConveyorCounterModel::SimSpeedup), r.sim_speedup);
-        QCOMPARE(shown(ConveyorCounterModel::PicksPerMin), QString::number(r.picks_per_min, 'f', 1));
-        QCOMPARE(r.picked + r.collisions + r.grasp_failed + r.skipped_no_clear_grip + r.missed + r.not_seen, 8);
+        QCOMPARE(shown(ConveyorCounterModel::PicksPerMin),
+                 QString::number(r.picks_per_min, 'f', 1));
+        QCOMPARE(r.picked + r.collisions + r.grasp_failed + r.skipped_no_clear_grip + r.missed +
+                     r.not_seen,
+                 8);
         QVERIFY(r.picked > 0);
         QCOMPARE(page()->progressBar()->value(), page()->progressBar()->maximum());
-        QVERIFY2(page()->messageLabel()->text().startsWith("Done:"), qPrintable(page()->messageLabel()->text()));
+        QVERIFY2(page()->messageLabel()->text().startsWith("Done:"),
+                 qPrintable(page()->messageLabel()->text()));
         QVERIFY(page()->messageLabel()->text().contains(QStringLiteral("%1 picked").arg(r.picked)));
         QVERIFY(page()->startButton()->isEnabled());
         QVERIFY(!page()->cancelButton()->isEnabled());
         shot("conveyor-done");
+    }
+
+    void withoutClearGripTest_everyInstanceTakesGripOneUnchecked() {
+        page()->partsBox()->setValue(6);
+        page()->seedBox()->setValue(4);
+        page()->clearGripBox()->setChecked(false);
+        setPace(0.0);
+        QVERIFY(!page()->request().clear_grip_test);
+        QSignalSpy frames(page()->job(), &ConveyorRunJob::frameReady);
+        QSignalSpy done(page()->job(), &ConveyorRunJob::finished);
+        QTest::mouseClick(page()->startButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        page()->clearGripBox()->setChecked(true);
+        QVERIFY2(done.first().first().toBool(), qPrintable(page()->job()->outcome().error));
+        QVERIFY(frames.count() >= 1);
+        int decided = 0;
+        for (const QList<QVariant>& args : frames) {
+            const auto f = args.first().value<ConveyorFrame>();
+            QCOMPARE(f.no_clear_grip, 0);
+            for (const auto& inst : f.overlay.instances) {
+                QVERIFY(!inst.blocked);
+                if (!inst.picked) continue;
+                ++decided;
+                QVERIFY2(inst.label.endsWith("grip 1 unchecked"), qPrintable(inst.label));
+            }
+            for (const auto& finger : f.overlay.fingers) QVERIFY(!finger.visible);  // drawn grey
+        }
+        QVERIFY(decided > 0);
+        QCOMPARE(int(raw(ConveyorCounterModel::Skipped)), 0);
     }
 
     void cancel_stopsALongRunPromptly() {
@@ -201,10 +270,12 @@ private slots:
         const ConveyorOutcome& o = page()->job()->outcome();
         QVERIFY(o.cancelled);
         QVERIFY(o.tally.images >= 2);
-        QVERIFY(progress.isEmpty() || progress.last().at(0).toInt() < progress.last().at(1).toInt());
+        QVERIFY(progress.isEmpty() ||
+                progress.last().at(0).toInt() < progress.last().at(1).toInt());
         QVERIFY(!page()->counters()->hasReport());
         QCOMPARE(int(raw(ConveyorCounterModel::Images)), o.tally.images);  // the run so far
-        QVERIFY2(page()->messageLabel()->text().startsWith("Cancelled"), qPrintable(page()->messageLabel()->text()));
+        QVERIFY2(page()->messageLabel()->text().startsWith("Cancelled"),
+                 qPrintable(page()->messageLabel()->text()));
         QVERIFY(page()->startButton()->isEnabled());
         QVERIFY(!page()->job()->isRunning());
     }
@@ -224,7 +295,8 @@ private slots:
         const auto f = frames.last().first().value<ConveyorFrame>();
         qInfo("real time: frame at belt time %.2f s shown after %.2f s", f.t_s, wall_s);
         // Unpaced, the cell runs many times faster than its belt; paced, no frame comes early.
-        QVERIFY2(f.t_s <= wall_s + 0.05, qPrintable(QStringLiteral("belt %1 s, wall %2 s").arg(f.t_s).arg(wall_s)));
+        QVERIFY2(f.t_s <= wall_s + 0.05,
+                 qPrintable(QStringLiteral("belt %1 s, wall %2 s").arg(f.t_s).arg(wall_s)));
         QTest::mouseClick(page()->cancelButton(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 5000);
         QVERIFY(page()->job()->outcome().cancelled);

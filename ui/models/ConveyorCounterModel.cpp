@@ -31,41 +31,69 @@ const CounterInfo kInfo[ConveyorCounterModel::CounterCount] = {
 
 ConveyorCounterModel::ConveyorCounterModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-int ConveyorCounterModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : CounterCount; }
-int ConveyorCounterModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+int ConveyorCounterModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : CounterCount;
+}
+int ConveyorCounterModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
 
 std::optional<double> ConveyorCounterModel::value(Counter c) const {
     if (report_) {
         const RunReport& r = *report_;
         switch (c) {
-        case Images: return r.images;
-        case Grasps: return tally_.grasps;  // the report keeps no grasp count of its own
-        case Picked: return r.picked;
-        case Collisions: return r.collisions;
-        case GraspFailed: return r.grasp_failed;
-        case Parts: return r.parts;
-        case PartsSeen: return r.parts_seen;
-        case Skipped: return r.skipped_no_clear_grip;
-        case Missed: return r.missed;
-        case NotSeen: return r.not_seen;
-        case FalseTracks: return r.false_tracks;
-        case GraspErrorMean: return r.grasp_error_mean_mm;
-        case GraspErrorMax: return r.grasp_error_max_mm;
-        case CycleTime: return r.cycle_time_s;
-        case PicksPerMin: return r.picks_per_min;
-        case RobotLimit: return r.robot_limit_picks_per_min;
-        case SimSpeedup: return r.sim_speedup;
-        case CounterCount: break;
+            case Images:
+                return r.images;
+            case Grasps:
+                return tally_.grasps;  // the report keeps no grasp count of its own
+            case Picked:
+                return r.picked;
+            case Collisions:
+                return r.collisions;
+            case GraspFailed:
+                return r.grasp_failed;
+            case Parts:
+                return r.parts;
+            case PartsSeen:
+                return r.parts_seen;
+            case Skipped:
+                return r.skipped_no_clear_grip;
+            case Missed:
+                return r.missed;
+            case NotSeen:
+                return r.not_seen;
+            case FalseTracks:
+                return r.false_tracks;
+            case GraspErrorMean:
+                return r.grasp_error_mean_mm;
+            case GraspErrorMax:
+                return r.grasp_error_max_mm;
+            case CycleTime:
+                return r.cycle_time_s;
+            case PicksPerMin:
+                return r.picks_per_min;
+            case RobotLimit:
+                return r.robot_limit_picks_per_min;
+            case SimSpeedup:
+                return r.sim_speedup;
+            case CounterCount:
+                break;
         }
         return std::nullopt;
     }
     switch (c) {
-    case Images: return tally_.images;
-    case Grasps: return tally_.grasps;
-    case Picked: return tally_.picked;
-    case Collisions: return tally_.collisions;
-    case GraspFailed: return tally_.grasp_failed;
-    default: return std::nullopt;
+        case Images:
+            return tally_.images;
+        case Grasps:
+            return tally_.grasps;
+        case Picked:
+            return tally_.picked;
+        case Collisions:
+            return tally_.collisions;
+        case GraspFailed:
+            return tally_.grasp_failed;
+        default:
+            return std::nullopt;
     }
 }
 
@@ -78,13 +106,13 @@ QString ConveyorCounterModel::text(Counter c) const {
 QVariant ConveyorCounterModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= CounterCount || index.column() >= ColumnCount) return {};
     const auto c = Counter(index.row());
-    if (role == Qt::DisplayRole)
-        return index.column() == Name ? tr(kInfo[c].name) : text(c);
+    if (role == Qt::DisplayRole) return index.column() == Name ? tr(kInfo[c].name) : text(c);
     if (role == Qt::UserRole && index.column() == Value) {
         const std::optional<double> v = value(c);
         return v ? QVariant(*v) : QVariant();
     }
-    if (role == Qt::TextAlignmentRole && index.column() == Value) return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::TextAlignmentRole && index.column() == Value)
+        return int(Qt::AlignRight | Qt::AlignVCenter);
     return {};
 }
 

@@ -14,11 +14,25 @@ namespace visguide::ui {
 
 class ConveyorCounterModel : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum Counter {
-        Images, Grasps, Picked, Collisions, GraspFailed,        // live
-        Parts, PartsSeen, Skipped, Missed, NotSeen, FalseTracks,  // from the report
-        GraspErrorMean, GraspErrorMax, CycleTime, PicksPerMin, RobotLimit, SimSpeedup,
+        Images,
+        Grasps,
+        Picked,
+        Collisions,
+        GraspFailed,  // live
+        Parts,
+        PartsSeen,
+        Skipped,
+        Missed,
+        NotSeen,
+        FalseTracks,  // from the report
+        GraspErrorMean,
+        GraspErrorMax,
+        CycleTime,
+        PicksPerMin,
+        RobotLimit,
+        SimSpeedup,
         CounterCount
     };
     enum Column { Name, Value, ColumnCount };
@@ -36,14 +50,14 @@ public:
     const CellTally& tally() const { return tally_; }
     bool hasReport() const { return report_.has_value(); }
 
-public slots:
+  public slots:
     void clear();
     void setTally(const visguide::CellTally& tally);
     // The end of a run: every counter from the report (the live ones too: the report also counts
     // the empty-belt images that sent no event).
     void setReport(const visguide::RunReport& report);
 
-private:
+  private:
     CellTally tally_;
     std::optional<RunReport> report_;
 };

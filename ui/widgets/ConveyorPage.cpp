@@ -56,7 +56,8 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     clearGrip_ = new QCheckBox(tr("Clear-grip test"));
     clearGrip_->setObjectName("conveyorClearGrip");
     clearGrip_->setChecked(true);
-    clearGrip_->setToolTip(tr("Off: every part is grasped with grip 1, unchecked (the paper's run without FGP_m)"));
+    clearGrip_->setToolTip(
+        tr("Off: every part is grasped with grip 1, unchecked (the paper's run without FGP_m)"));
     servo_ = new QComboBox;
     servo_->setObjectName("conveyorServo");
     servo_->addItem(tr("EOL (endpoint open-loop)"), int(ServoStructure::EndpointOpenLoop));
@@ -66,7 +67,8 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     calibError_->setRange(0, 50);
     calibError_->setDecimals(1);
     calibError_->setSuffix(tr(" mm"));
-    calibError_->setToolTip(tr("to.cam off by this much at run time, as if the camera had been knocked"));
+    calibError_->setToolTip(
+        tr("to.cam off by this much at run time, as if the camera had been knocked"));
     pace_ = new QComboBox;
     pace_->setObjectName("conveyorPace");
     pace_->addItem(tr("Real time"), 1.0);
@@ -98,7 +100,8 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     bar_->setValue(0);
     bar_->setFormat(tr("%p% of the parts past the robot"));
     side->addWidget(bar_);
-    message_ = new QLabel(tr("The sample cell's COIN, TE and LIG on the belt, as `visguide run` runs them."));
+    message_ = new QLabel(
+        tr("The sample cell's COIN, TE and LIG on the belt, as `visguide run` runs them."));
     message_->setObjectName("conveyorMessage");
     message_->setWordWrap(true);
     side->addWidget(message_);
@@ -107,7 +110,8 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     table_->setObjectName("conveyorCounters");
     table_->setModel(model_);
     table_->horizontalHeader()->setStretchLastSection(true);
-    table_->horizontalHeader()->setSectionResizeMode(ConveyorCounterModel::Name, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(ConveyorCounterModel::Name,
+                                                     QHeaderView::ResizeToContents);
     table_->verticalHeader()->hide();
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -171,7 +175,8 @@ void ConveyorPage::showFrame(const ConveyorFrame& frame) {
     view_->setOverlay(frame.overlay);
     ++frames_;
     t_s_ = std::max(t_s_, frame.t_s);
-    message_->setText(tr("Belt time %1 s: %2 instances in view, %3 with a clear grip, %4 with none. %5 frames shown.")
+    message_->setText(tr("Belt time %1 s: %2 instances in view, %3 with a clear grip, %4 with "
+                         "none. %5 frames shown.")
                           .arg(frame.t_s, 0, 'f', 1)
                           .arg(frame.instances)
                           .arg(frame.with_grip)
@@ -196,20 +201,22 @@ void ConveyorPage::showFinished(bool ok) {
     if (ok) {
         model_->setReport(o.report);
         bar_->setValue(bar_->maximum());
-        message_->setText(tr("Done: %1 parts, %2 picked, %3 collisions, %4 skipped for no clear grip, %5 missed; "
-                             "%6 picks/min, %7x faster than the belt. %8 frames shown of %9 images.")
-                              .arg(o.report.parts)
-                              .arg(o.report.picked)
-                              .arg(o.report.collisions)
-                              .arg(o.report.skipped_no_clear_grip)
-                              .arg(o.report.missed)
-                              .arg(o.report.picks_per_min, 0, 'f', 1)
-                              .arg(o.report.sim_speedup, 0, 'f', 1)
-                              .arg(frames_)
-                              .arg(o.report.images));
+        message_->setText(
+            tr("Done: %1 parts, %2 picked, %3 collisions, %4 skipped for no clear grip, %5 missed; "
+               "%6 picks/min, %7x faster than the belt. %8 frames shown of %9 images.")
+                .arg(o.report.parts)
+                .arg(o.report.picked)
+                .arg(o.report.collisions)
+                .arg(o.report.skipped_no_clear_grip)
+                .arg(o.report.missed)
+                .arg(o.report.picks_per_min, 0, 'f', 1)
+                .arg(o.report.sim_speedup, 0, 'f', 1)
+                .arg(frames_)
+                .arg(o.report.images));
     } else if (o.cancelled) {
         model_->setTally(o.tally);
-        message_->setText(tr("Cancelled (%1): the counters are those of the run so far.").arg(o.error));
+        message_->setText(
+            tr("Cancelled (%1): the counters are those of the run so far.").arg(o.error));
     } else if (!started_) {
         message_->setText(tr("Refused: %1").arg(o.error));
     } else {

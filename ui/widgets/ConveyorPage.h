@@ -28,7 +28,7 @@ struct ConveyorRunRequest;
 
 class ConveyorPage : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ConveyorPage(QWidget* parent = nullptr);
 
     // The request the settings describe now.
@@ -53,7 +53,7 @@ public:
     QLabel* graspLabel() const { return grasp_; }
     int framesShown() const { return frames_; }
 
-private:
+  private:
     void showFrame(const ConveyorFrame& frame);
     void showGrasp(const ConveyorGrasp& grasp);
     void showFinished(bool ok);
