@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,6 +47,50 @@ double medianOf(std::vector<float>& v)
         return 0;
     auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
     std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+// medianOf for values >= 0 (not -0): the same element (the (n/2)-th smallest), found through a
+// histogram of the values' top 16 bits -- monotonic for non-negative floats -- and nth_element
+// over the one bin that holds it: a few times faster than nth_element on a whole frame's
+// subsample. `v` is left unchanged.
+double medianOfNonNegative(const std::vector<float>& v)
+{
+    constexpr size_t kBins = 1u << 16;
+    if (v.size() < kBins) {
+        std::vector<float> copy = v;
+        return medianOf(copy);
+    }
+    // Scratch buffers are kept per thread: a frame's worth of fresh pages on every call cost
+    // more in page faults than the work itself.
+    thread_local std::vector<std::uint32_t> count;
+    count.assign(kBins, 0);
+    for (float f : v) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &f, sizeof bits);
+        ++count[bits >> 16];
+    }
+    if (std::accumulate(count.begin() + kBins / 2, count.end(), std::uint64_t{0}) > 0) {
+        std::vector<float> copy = v;  // a negative value: not for this shortcut
+        return medianOf(copy);
+    }
+    const size_t k = v.size() / 2;
+    size_t below = 0, bin = 0;
+    for (; bin < kBins; ++bin) {
+        if (below + count[bin] > k)
+            break;
+        below += count[bin];
+    }
+    thread_local std::vector<float> inBin;
+    inBin.clear();
+    for (float f : v) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &f, sizeof bits);
+        if ((bits >> 16) == bin)
+            inBin.push_back(f);
+    }
+    auto mid = inBin.begin() + static_cast<std::ptrdiff_t>(k - below);
+    std::nth_element(inBin.begin(), mid, inBin.end());
     return *mid;
 }
 
@@ -275,19 +322,23 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey) const
     // Full-resolution noise and Otsu on a subsample (every 2nd row and column) of N.
     const RowFlattener flatten(belt);
     const int per_row = (grey.cols + 1) / 2;
-    std::vector<float> sample(static_cast<size_t>(per_row) * static_cast<size_t>((grey.rows + 1) / 2));
+    // Per-thread scratch (see medianOfNonNegative).
+    thread_local std::vector<float> sample, absS, fg;
+    thread_local std::vector<std::uint8_t> binOf;
+    sample.resize(static_cast<size_t>(per_row) * static_cast<size_t>((grey.rows + 1) / 2));
     for (int y = 0, k = 0; y < grey.rows; y += 2, ++k)
         flatten(grey.ptr<uchar>(y), y, 0, grey.cols, 2,
                 sample.data() + static_cast<size_t>(k) * per_row);
-    std::vector<float> absS(sample.size());
+    absS.resize(sample.size());
     for (size_t i = 0; i < sample.size(); ++i)
         absS[i] = std::fabs(sample[i]);
-    const double sigma = std::max(1e-4, 1.4826 * medianOf(absS));
+    const double sigma = std::max(1e-4, 1.4826 * medianOfNonNegative(absS));
     belt.noise_sigma = sigma;
 
-    float maxV = 0;
-    for (float v : sample)
-        maxV = std::max(maxV, v);
+    double sampleMax = 0;
+    cv::minMaxIdx(cv::Mat(1, static_cast<int>(sample.size()), CV_32F, sample.data()), nullptr,
+                  &sampleMax);
+    const float maxV = std::max(0.0f, static_cast<float>(sampleMax));
     const double floorT = settings_.noise_sigmas * sigma;
 
     // Doubt (see the header): the "belt" that was fitted may be the parts.
@@ -318,12 +369,20 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey) const
         return belt;
     }
     constexpr int bins = 256;
+    // The bins first (a loop the compiler vectorises, divisions included), then counted in four
+    // interleaved integer histograms (no store-to-load chain on one counter).
+    binOf.resize(sample.size());
+    for (size_t i = 0; i < sample.size(); ++i)
+        binOf[i] = static_cast<std::uint8_t>(std::clamp(
+            static_cast<int>(std::max(0.0f, sample[i]) / maxV * (bins - 1)), 0, bins - 1));
+    std::vector<int> counts(4 * bins, 0);
+    for (size_t i = 0; i < sample.size(); ++i)
+        ++counts[(i & 3) * bins + binOf[i]];
     std::vector<double> hist(bins, 0.0);
-    for (float v : sample) {
-        const int b = std::clamp(static_cast<int>(std::max(0.0f, v) / maxV * (bins - 1)), 0,
-                                 bins - 1);
-        hist[static_cast<size_t>(b)] += 1;
-    }
+    for (int b = 0; b < bins; ++b)
+        hist[static_cast<size_t>(b)] = counts[static_cast<size_t>(b)] + counts[bins + static_cast<size_t>(b)] +
+                                      counts[2 * bins + static_cast<size_t>(b)] +
+                                      counts[3 * bins + static_cast<size_t>(b)];
     double total = 0, sumAll = 0;
     for (int i = 0; i < bins; ++i) {
         total += hist[static_cast<size_t>(i)];
@@ -345,11 +404,11 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey) const
         }
     }
     const double otsu = (bestT + 0.5) / (bins - 1) * maxV;
-    std::vector<float> fg;
+    fg.clear();
     for (float v : sample)
         if (v > otsu)
             fg.push_back(v);
-    const double level = fg.empty() ? otsu : medianOf(fg);
+    const double level = fg.empty() ? otsu : medianOfNonNegative(fg);
     belt.part_contrast = level;
     belt.threshold = std::max(floorT, std::min(otsu, settings_.max_edge_fraction * level));
     return belt;
