@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace visguide {
 
 namespace {
@@ -25,9 +27,48 @@ bool sameMaterial(const Candidate& fd, const Candidate& a)
 
 }  // namespace
 
+bool CandidateArbiter::showsEdgesInside(const Candidate& weak, const Candidate& strong) const
+{
+    const ShapeModel& M = *weak.model;
+    const auto& pts = M.level(std::min(1, M.levels() - 1)).points;
+    const double c = std::cos(weak.pose.theta), s = std::sin(weak.pose.theta);
+    const double cs = std::cos(strong.pose.theta), ss = std::sin(strong.pose.theta);
+    int shown = 0;
+    for (const auto& q : pts) {
+        const double x = weak.pose.s * (c * q.x - s * q.y) + weak.pose.u;
+        const double y = weak.pose.s * (s * q.x + c * q.y) + weak.pose.v;
+        const double dx = x - strong.pose.u, dy = y - strong.pose.v;
+        // Inside the stronger one's material or on its holes' rims; well inside one of its
+        // holes, the weak candidate's edge may be seen lying under it.
+        const double xs = (cs * dx + ss * dy) / strong.pose.s, ys = (-ss * dx + cs * dy) / strong.pose.s;
+        if (!strong.footprint->deepInside(xs, ys) || strong.footprint->inHole(xs, ys))
+            continue;
+        // A segmentation boundary at the point, running as the weak candidate's edge would
+        // (the mask's gradient along its normal): its edge is seen there. Another part's edge
+        // merely crossing it does not count.
+        const int xi = static_cast<int>(std::floor((x - 0.5) * 0.5 + 0.5));
+        const int yi = static_cast<int>(std::floor((y - 0.5) * 0.5 + 0.5));
+        if (xi < 0 || yi < 0 || xi >= mask_.cols || yi >= mask_.rows)
+            continue;
+        const float gx = mask_gx_.at<float>(yi, xi), gy = mask_gy_.at<float>(yi, xi);
+        const double g = std::hypot(gx, gy);
+        if (g < 0.15)
+            continue;
+        const double nx = c * q.nx - s * q.ny, ny = s * q.nx + c * q.ny;
+        shown += std::abs(nx * gx + ny * gy) > 0.8 * g ? 1 : 0;
+    }
+    return shown > kMaxEdgesShownInside * static_cast<double>(pts.size());
+}
+
 CandidateArbiter::CandidateArbiter(cv::Mat mask_level1, double max_belt_fraction, double max_filled_holes)
     : mask_(std::move(mask_level1)), max_belt_fraction_(max_belt_fraction), max_filled_holes_(max_filled_holes)
 {
+    // The mask as 0/1, smoothed over 3x3 so that a boundary reads over a pixel each side.
+    cv::Mat m, blurred;
+    mask_.convertTo(m, CV_32F, 1.0 / 255);
+    cv::blur(m, blurred, {3, 3});
+    cv::Sobel(blurred, mask_gx_, CV_32F, 1, 0, 3, 0.125);
+    cv::Sobel(blurred, mask_gy_, CV_32F, 0, 1, 3, 0.125);
 }
 
 bool CandidateArbiter::verify(const Candidate& fd) const
@@ -73,7 +114,7 @@ std::vector<Candidate> CandidateArbiter::suppress(std::vector<Candidate> in) con
     for (const auto& fd : in) {
         bool dup = false;
         for (const auto& a : out)
-            dup = dup || sameMaterial(fd, a);
+            dup = dup || sameMaterial(fd, a) || showsEdgesInside(fd, a);
         if (!dup)
             out.push_back(fd);
     }

@@ -59,7 +59,8 @@ std::vector<EdgePoint> EdgeExtractor::extract(const cv::Mat& grey8, double min_m
 }
 
 bool EdgeExtractor::searchAlong(const cv::Mat& g, cv::Point2f p, cv::Point2f n, float range,
-                                float sign, float min_slope, float& t, float& slope)
+                                float sign, float min_slope, float& t, float& slope,
+                                float bright_over_dark)
 {
     constexpr float h = 0.5f;  // sample spacing along the normal, px
     const int K = static_cast<int>(std::ceil(range / h)) + 2;
@@ -88,16 +89,53 @@ bool EdgeExtractor::searchAlong(const cv::Mat& g, cv::Point2f p, cv::Point2f n, 
     // sub-pixel position.
     float sw = 0, swk = 0;
     const float half = 0.5f * bestV;
-    for (int k = best; k >= -K + 1 && d[k + K] > half; --k) {
-        sw += d[k + K] - half;
-        swk += (d[k + K] - half) * k;
+    int lo = best, hi = best + 1;
+    for (; lo >= -K + 1 && d[lo + K] > half; --lo) {
+        sw += d[lo + K] - half;
+        swk += (d[lo + K] - half) * lo;
     }
-    for (int k = best + 1; k <= K - 1 && d[k + K] > half; ++k) {
-        sw += d[k + K] - half;
-        swk += (d[k + K] - half) * k;
+    for (; hi <= K - 1 && d[hi + K] > half; ++hi) {
+        sw += d[hi + K] - half;
+        swk += (d[hi + K] - half) * hi;
     }
     t = (sw > 0 ? swk / sw : static_cast<float>(best)) * h;
     slope = bestV;
+    if (bright_over_dark > 1) {
+        // Saturation within the peak's samples or up to 1.5 px beyond, where the transition's
+        // tail is (a clipped tail already compresses the peak's bright flank).
+        bool clipped = false;
+        for (int k = std::max(-K, lo - 3); k <= std::min(K, hi + 3); ++k)
+            clipped = clipped || prof[k + K] >= 253.0f;
+        if (clipped) {
+            // The grey level rises along the profile index when sign > 0.
+            const float dir = sign > 0 ? 1.0f : -1.0f;
+            const int kd = dir > 0 ? lo : hi;
+            // The dark level, 3.5-4.5 px beyond the dark end of the peak (past a few pixels
+            // of blur, still on the same surface for any part wider than 10 px).
+            float dark = 0;
+            for (float s : {3.5f, 4.0f, 4.5f}) {
+                const float at = kd * h - dir * s;
+                dark += sample(g, p.x + at * n.x, p.y + at * n.y) / 3;
+            }
+            const float mid = 0.5f * dark * (1 + bright_over_dark);
+            if (mid < 250.0f) {
+                // The crossing of `mid` nearest the centroid, interpolated between samples.
+                float bestT = 0, bestD = 1e9f;
+                for (int k = -K; k < K; ++k) {
+                    const float a = prof[k + K] - mid, b = prof[k + 1 + K] - mid;
+                    if ((a <= 0) == (b <= 0) || dir * (b - a) <= 0)
+                        continue;
+                    const float tc = (k + a / (a - b)) * h;
+                    if (std::abs(tc - t) < bestD) {
+                        bestD = std::abs(tc - t);
+                        bestT = tc;
+                    }
+                }
+                if (bestD < 2.0f)
+                    t = bestT;
+            }
+        }
+    }
     return std::abs(t) <= range + h;
 }
 

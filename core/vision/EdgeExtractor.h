@@ -27,8 +27,18 @@ public:
     // Looks for the strongest edge along the line p + t * n, |t| <= range, whose grey level rises
     // along `n` (times `sign`). Returns false when none exceeds `min_slope` (grey levels / px).
     // On success `t` is the sub-pixel offset and `slope` the directional derivative there.
+    //
+    // `bright_over_dark` (> 0 when known: the surfaces' grey ratio across the edge, which light
+    // gain and gradient do not change) handles a saturated bright side. Where the sensor clips
+    // within the transition, the derivative peak loses its bright half and its centroid moves
+    // towards the dark side (by up to half the transition: 1.5 px under a 3 px motion blur). The
+    // edge is then placed where the profile crosses the level halfway between the dark side's
+    // grey (measured beyond the transition) and the bright side's as that ratio predicts it:
+    // the 50 % point of a symmetric blur, which is also where the centroid finds an unclipped
+    // edge.
     static bool searchAlong(const cv::Mat& grey8, cv::Point2f p, cv::Point2f n, float range,
-                            float sign, float min_slope, float& t, float& slope);
+                            float sign, float min_slope, float& t, float& slope,
+                            float bright_over_dark = 0);
 };
 
 }  // namespace visguide

@@ -18,6 +18,27 @@ ModelFootprint::ModelFootprint(const ShapeModel& model)
     cv::morphologyEx(cells_, cells_, cv::MORPH_CLOSE,
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
 
+    {
+        // Holes filled: whatever the flood from the border does not reach.
+        cv::Mat outside = cells_.clone();
+        cv::copyMakeBorder(outside, outside, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+        cv::floodFill(outside, cv::Point(0, 0), 128);
+        outside = outside(cv::Rect(1, 1, cells_.cols, cells_.rows)) == 128;
+        cv::erode(~outside, deep_, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    }
+
+    holes_ = cv::Mat::zeros(cells_.size(), CV_8U);
+    for (const auto& q : model.holeSamples()) {
+        const int cx = static_cast<int>(std::floor(q.x * 0.5 + 0.5)) + half_;
+        const int cy = static_cast<int>(std::floor(q.y * 0.5 + 0.5)) + half_;
+        if (cx >= 0 && cy >= 0 && cx < holes_.cols && cy < holes_.rows)
+            holes_.at<uchar>(cy, cx) = 255;
+    }
+    // The samples are thinned (gaps between them) and lie >= 2 px inside the rims: closed, then
+    // eroded by a cell so that a point on a rim never falls in a hole cell.
+    cv::morphologyEx(holes_, holes_, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    cv::erode(holes_, holes_, cv::getStructuringElement(cv::MORPH_CROSS, {3, 3}));
+
     constexpr int kSectors = 16;
     std::vector<double> nearest(kSectors, -1);
     for (const auto& q : model.interiorSamples()) {
@@ -37,6 +58,24 @@ bool ModelFootprint::covers(double x, double y) const
     const int cx = static_cast<int>(std::floor(x * 0.5 + 0.5)) + half_;
     const int cy = static_cast<int>(std::floor(y * 0.5 + 0.5)) + half_;
     return cx >= 0 && cy >= 0 && cx < cells_.cols && cy < cells_.rows && cells_.at<uchar>(cy, cx) != 0;
+}
+
+}  // namespace visguide
+
+namespace visguide {
+
+bool ModelFootprint::inHole(double x, double y) const
+{
+    const int cx = static_cast<int>(std::floor(x * 0.5 + 0.5)) + half_;
+    const int cy = static_cast<int>(std::floor(y * 0.5 + 0.5)) + half_;
+    return cx >= 0 && cy >= 0 && cx < holes_.cols && cy < holes_.rows && holes_.at<uchar>(cy, cx) != 0;
+}
+
+bool ModelFootprint::deepInside(double x, double y) const
+{
+    const int cx = static_cast<int>(std::floor(x * 0.5 + 0.5)) + half_;
+    const int cy = static_cast<int>(std::floor(y * 0.5 + 0.5)) + half_;
+    return cx >= 0 && cy >= 0 && cx < deep_.cols && cy < deep_.rows && deep_.at<uchar>(cy, cx) != 0;
 }
 
 }  // namespace visguide

@@ -16,6 +16,7 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
     MatchPose c = start;
     double range = 3.0;
     double matched = 0, inView = 0;
+    const float brightOverDark = static_cast<float>(M.brightOverDark());
     for (int it = 0; it < 9; ++it) {
         const size_t stride = it < 3 ? 4 : 1;
         const double cth = std::cos(c.theta), sth = std::sin(c.theta);
@@ -35,7 +36,7 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
                                 static_cast<float>(sth * q.nx + cth * q.ny));
             float t = 0, slope = 0;
             if (!EdgeExtractor::searchAlong(grey, p, n, static_cast<float>(range), settings.sign,
-                                            settings.min_slope, t, slope))
+                                            settings.min_slope, t, slope, brightOverDark))
                 continue;
             if (std::abs(t) <= 1.0)
                 matched += 1;

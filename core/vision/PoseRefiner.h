@@ -2,7 +2,8 @@
 // PoseRefiner: the full-resolution stage of ObjectFinder. Least squares (Gauss-Newton with Tukey
 // weights) of (u, v, angle, scale), fitting each model edge point to the image edge found along
 // its normal by EdgeExtractor::searchAlong (the same estimator the model was trained with, so its
-// bias cancels).
+// bias cancels; where the image saturates, searchAlong places the edge at the mid level the
+// model's surface contrast predicts instead, see ShapeModel::brightOverDark).
 #include <opencv2/core.hpp>
 
 #include "vision/MatchPose.h"

@@ -57,6 +57,16 @@ double ShapeModel::angleModulusDeg() const
     return symmetry_order_ <= 1 ? 360.0 : 360.0 / symmetry_order_;
 }
 
+double ShapeModel::brightOverDark() const
+{
+    if (!(part_contrast_ > 0))
+        return 0;
+    // Dark parts: I_part = I_belt (1 - c); bright parts: I_part = I_belt (1 + c).
+    if (polarity_ < 0)
+        return part_contrast_ < 1 ? 1 / (1 - part_contrast_) : 0;
+    return 1 + part_contrast_;
+}
+
 ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
                              const Segmenter& segmenter)
 {
@@ -90,6 +100,7 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
     m.polarity_ = seg.polarity;
     m.area_ = blob.area;
     m.edge_contrast_ = seg.part_contrast * seg.background_level;
+    m.part_contrast_ = seg.part_contrast;
     m.trained_uv_C_ = blob.uv_C;
     const cv::Point2f C(static_cast<float>(blob.uv_C.x), static_cast<float>(blob.uv_C.y));
 
@@ -221,6 +232,7 @@ std::string ShapeModel::toJson() const
     j["area_px"] = area_;
     j["polarity"] = polarity_;
     j["edge_contrast"] = edge_contrast_;
+    j["part_contrast"] = part_contrast_;
     j["trained_origin"] = {trained_uv_C_.x, trained_uv_C_.y};
     j["trained_angle_deg"] = trained_angle_deg_;
     nlohmann::json levels = nlohmann::json::array();
@@ -270,6 +282,8 @@ ShapeModel ShapeModel::fromJson(const std::string& text)
         m.area_ = need("area_px").get<double>();
         m.polarity_ = need("polarity").get<int>();
         m.edge_contrast_ = need("edge_contrast").get<double>();
+        // Optional: models written before it was stored refine as they did then.
+        m.part_contrast_ = j.value("part_contrast", 0.0);
         const auto o = need("trained_origin").get<std::vector<double>>();
         if (o.size() != 2)
             throw std::runtime_error("ShapeModel::fromJson: \"trained_origin\" has " +

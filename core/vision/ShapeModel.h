@@ -51,6 +51,13 @@ public:
     const std::vector<cv::Point2f>& holeSamples() const { return holes_; }
     int polarity() const { return polarity_; }
     double edgeContrast() const { return edge_contrast_; }  // grey levels of the training step
+    // |I_part / I_belt - 1| in the training image (Segmentation::part_contrast): a property of
+    // the surfaces, not of the light, since gain and gradient multiply both. 0 when unknown (a
+    // model file written before it was stored).
+    double partContrast() const { return part_contrast_; }
+    // The bright side's grey level over the dark side's across the part's edges (the same on
+    // its outline and its holes), or 0 when unknown.
+    double brightOverDark() const;
     // The model frame in the training image: uv_C and the MIA angle (deg, +u towards +v).
     cv::Point2d trainedOrigin() const { return trained_uv_C_; }
     double trainedAngleDeg() const { return trained_angle_deg_; }
@@ -61,6 +68,7 @@ private:
     double radius_ = 0, area_ = 0;
     int polarity_ = 1;
     double edge_contrast_ = 0;
+    double part_contrast_ = 0;
     cv::Point2d trained_uv_C_;
     double trained_angle_deg_ = 0;
     std::vector<ShapeModelLevel> levels_;

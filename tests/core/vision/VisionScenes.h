@@ -41,6 +41,56 @@ struct Frame2 {
 // The part frame as the image shows it (mirroring included consistently for every part).
 inline Frame2 imageFrame(const PartTruth& t) { return {t.uv_origin.x(), t.uv_origin.y(), t.x_axis_deg}; }
 
+// The model frame (a ShapeModel's C and MIA) held in the part's own frame, in mm. The truth of
+// where an instance's model frame lies is then exact at any height and apparent size: a part
+// lying on another is nearer the camera and magnified (~0.6% for 3.5 mm at 600 mm), and so is
+// the pixel offset from its part frame to its model frame (0.3 px for a COIN, whose C is 57 px
+// from its corner hole). Scaling a pixel offset by the shape's size alone misses that.
+struct ModelInPart {
+    Eigen::Vector2d p_part_M{0, 0};  // mm, part frame
+    double deg = 0;                  // model x axis, part frame
+};
+
+inline double imagedFaceZ(const Scene& scene, const ScenePart& p)
+{
+    return scene.table_z + p.base_height_mm + p.shape->thickness_mm;
+}
+
+inline Eigen::Vector2d partFromBase(const ScenePart& p, const Eigen::Vector2d& p_base)
+{
+    const double a = p.pose.theta_deg * M_PI / 180;
+    const Eigen::Vector2d d = p_base - Eigen::Vector2d(p.pose.x, p.pose.y);
+    const Eigen::Vector2d q(std::cos(a) * d.x() + std::sin(a) * d.y(), -std::sin(a) * d.x() + std::cos(a) * d.y());
+    return p.upside_down ? Eigen::Vector2d(q.x(), -q.y()) : q;
+}
+
+// From a training image: the model frame found at uv_M, deg_M (pixels) on `part`.
+inline ModelInPart modelInPart(const CameraModel& cam, const Scene& scene, const ScenePart& part,
+                               double u_M, double v_M, double deg_M)
+{
+    const double z = imagedFaceZ(scene, part), a = deg_M * M_PI / 180;
+    const Eigen::Vector3d b0 = cam.backProject({u_M, v_M}, z);
+    const Eigen::Vector3d b1 = cam.backProject({u_M + 20 * std::cos(a), v_M + 20 * std::sin(a)}, z);
+    ModelInPart m;
+    m.p_part_M = partFromBase(part, b0.head<2>());
+    const Eigen::Vector2d d = partFromBase(part, b1.head<2>()) - m.p_part_M;
+    m.deg = std::atan2(d.y(), d.x()) * 180 / M_PI;
+    return m;
+}
+
+// Where the model frame of `part` (its shape scaled by `size` about the part frame) lies in the
+// image: both points projected from the part's imaged face.
+inline Frame2 modelFrameInImage(const CameraModel& cam, const Scene& scene, const ScenePart& part,
+                                const ModelInPart& M, double size)
+{
+    const double z = imagedFaceZ(scene, part), a = M.deg * M_PI / 180;
+    const Eigen::Vector2d p0 = size * M.p_part_M;
+    const Eigen::Vector2d p1 = p0 + 5.0 * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d b0 = part.pointInBase(p0), b1 = part.pointInBase(p1);
+    const Eigen::Vector2d uv0 = cam.project({b0.x(), b0.y(), z}), uv1 = cam.project({b1.x(), b1.y(), z});
+    return {uv0.x(), uv0.y(), std::atan2(uv1.y() - uv0.y(), uv1.x() - uv0.x()) * 180 / M_PI};
+}
+
 inline std::shared_ptr<const PartShape> scaledShape(const std::shared_ptr<const PartShape>& s, double k)
 {
     if (std::abs(k - 1) < 1e-12)
