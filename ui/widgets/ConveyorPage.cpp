@@ -136,7 +136,6 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     connect(job_, &ConveyorRunJob::started, this, [this] {
         started_ = true;
         frames_ = 0;
-        t_s_ = 0;
         model_->clear();
         start_->setEnabled(false);
         cancel_->setEnabled(true);
@@ -150,10 +149,8 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     });
     connect(job_, &ConveyorRunJob::frameReady, this, &ConveyorPage::showFrame);
     connect(job_, &ConveyorRunJob::graspMade, this, &ConveyorPage::showGrasp);
-    connect(job_, &ConveyorRunJob::tallyChanged, this, [this](const CellTally& t, double t_s) {
-        model_->setTally(t);
-        t_s_ = std::max(t_s_, t_s);
-    });
+    connect(job_, &ConveyorRunJob::tallyChanged, this,
+            [this](const CellTally& t, double) { model_->setTally(t); });
     connect(job_, &ConveyorRunJob::finished, this, &ConveyorPage::showFinished);
 }
 
@@ -174,7 +171,6 @@ void ConveyorPage::showFrame(const ConveyorFrame& frame) {
     view_->setImage(frame.image);
     view_->setOverlay(frame.overlay);
     ++frames_;
-    t_s_ = std::max(t_s_, frame.t_s);
     message_->setText(tr("Belt time %1 s: %2 instances in view, %3 with a clear grip, %4 with "
                          "none. %5 frames shown.")
                           .arg(frame.t_s, 0, 'f', 1)

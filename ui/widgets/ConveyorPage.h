@@ -77,7 +77,6 @@ class ConveyorPage : public QWidget {
     QLabel* grasp_;
     bool started_ = false;
     int frames_ = 0;
-    double t_s_ = 0;
 };
 
 }  // namespace visguide::ui
