@@ -5,7 +5,8 @@
 // Method (Steger-style shape-based matching):
 //  1. Top pyramid level (part radius ~10-20 px): exhaustive search over all rotations (and a few
 //     scales) with precomputed rotated templates of quantised gradient orientations, scored on
-//     LINE-MOD-style spread response maps (polarity-invariant, one add per feature per pixel).
+//     LINE-MOD-style spread response maps (polarity-invariant, one add per feature per pixel);
+//     CoarseSearch computes its result exactly without scoring every pixel (README, Speed).
 //  2. Candidates are tracked down the pyramid by pattern search on the mean |cos| between the
 //     model's and the image's gradient directions.
 //  3. Full resolution: least squares (Gauss-Newton, Tukey-weighted) of (u, v, angle, scale)
