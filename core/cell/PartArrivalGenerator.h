@@ -17,7 +17,11 @@ namespace visguide {
 
 struct ArrivalConfig {
     std::map<std::string, double> class_mix;  // class name -> weight (> 0)
-    double rate_per_min = 60;                 // mean arrivals per minute at the entry line
+    // Mean arrivals per minute of the free-standing parts at the entry line (exponential gaps).
+    // A touching part is laid against the previous one without a gap of its own, so the stream
+    // carries about rate / (1 - touching_share) parts per minute in all (RunReport's
+    // offered_per_min measures it): 50/min at touching 0.25 is ~65/min.
+    double rate_per_min = 60;
     double belt_width_mm = 160;               // lateral span the parts' centres may use
     double lateral_centre_mm = 450;           // belt centre line, across the travel direction
     double entry_along_mm = -180;             // along-belt coordinate of the entry line
