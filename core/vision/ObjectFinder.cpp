@@ -25,11 +25,13 @@ double msSince(Clock::time_point t0)
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Per-level image data.
+// Per-level image data. Kept per thread from one image to the next (see find()).
 struct Level {
     cv::Mat grey;
+    cv::Mat gx, gy;  // 16-bit Sobel
     cv::Mat grad;    // unit gradient (CV_32FC2: nx, ny), zero where weak
     SpreadResponse response;  // at top levels only
+    bool has_response = false;
 };
 
 // A level's model edge points as arrays (floats, level-0 model coordinates), for scoreAt.
@@ -165,10 +167,24 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
     int maxLevel = 1;
     for (const auto& m : models_)
         maxLevel = std::max(maxLevel, m->top);
-    std::vector<Level> levels(static_cast<size_t>(maxLevel + 1));
-    result.per_level_ms.assign(levels.size(), 0.0);
+    // The level images live on per thread: rebuilt in place, their buffers (about 6 MB at
+    // 1280x1024) are not faulted in afresh for every image, which cost up to 30 ms per image
+    // on VisionBench's virtual machine once the allocator had handed them back to the system.
+    thread_local std::vector<Level> levelScratch;
+    const size_t nLevels = static_cast<size_t>(maxLevel + 1);
+    if (levelScratch.size() < nLevels)
+        levelScratch.resize(nLevels);
+    std::vector<Level>& levels = levelScratch;
+    for (auto& L : levels)
+        L.has_response = false;
+    // Level 0 is the caller's image: not held on to after the call.
+    struct ReleaseInput {
+        cv::Mat& m;
+        ~ReleaseInput() { m.release(); }
+    } releaseInput{levels[0].grey};
+    result.per_level_ms.assign(nLevels, 0.0);
     levels[0].grey = grey;
-    for (size_t l = 1; l < levels.size(); ++l) {
+    for (size_t l = 1; l < nLevels; ++l) {
         const auto tl = Clock::now();
         const cv::Mat& prev = levels[l - 1].grey;
         cv::resize(prev, levels[l].grey, cv::Size(prev.cols / 2, prev.rows / 2), 0, 0,
@@ -185,14 +201,15 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
         return result;
     }
     const float gradThr = static_cast<float>(std::max(3.0, 0.15 * contrast));
-    for (size_t l = 1; l < levels.size(); ++l) {
+    for (size_t l = 1; l < nLevels; ++l) {
         const auto tl = Clock::now();
         Level& L = levels[l];
         // 16-bit Sobel (the float one scaled by 1/8 gave the same directions, slower); one pass
         // for the threshold and the normalisation.
-        cv::Mat gx, gy;
-        cv::Sobel(L.grey, gx, CV_16S, 1, 0, 3);
-        cv::Sobel(L.grey, gy, CV_16S, 0, 1, 3);
+        const cv::Mat& gx = L.gx;
+        const cv::Mat& gy = L.gy;
+        cv::Sobel(L.grey, L.gx, CV_16S, 1, 0, 3);
+        cv::Sobel(L.grey, L.gy, CV_16S, 0, 1, 3);
         const float minSquared = static_cast<float>(64.0 * gradThr * gradThr);
         L.grad.create(L.grey.size(), CV_32FC2);
         for (int y = 0; y < L.grey.rows; ++y) {
@@ -257,14 +274,15 @@ FindResult ObjectFinder::find(const cv::Mat& image) const
     // Response maps at each top level in use, padded for the farthest-reaching model there.
     auto ensureResponse = [&](int l) {
         Level& L = levels[static_cast<size_t>(l)];
-        if (!L.response.empty())
+        if (L.has_response)
             return;
         const auto tl = Clock::now();
         int pad = 0;
         for (const auto& m : models_)
             if (m->top == l)
                 pad = std::max(pad, m->coarse.reach() + 1);
-        L.response = SpreadResponse(L.grad, pad);
+        L.response.compute(L.grad, pad);
+        L.has_response = true;
         result.per_level_ms[static_cast<size_t>(l)] += msSince(tl);
     };
 

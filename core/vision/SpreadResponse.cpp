@@ -59,10 +59,12 @@ std::vector<cv::Mat> similarityLuts()
 
 }  // namespace
 
-SpreadResponse::SpreadResponse(const cv::Mat& gradient, int pad)
-    : pad_(pad), width_(gradient.cols), height_(gradient.rows)
+void SpreadResponse::compute(const cv::Mat& gradient, int pad)
 {
     CV_Assert(gradient.type() == CV_32FC2 && pad >= 0);
+    pad_ = pad;
+    width_ = gradient.cols;
+    height_ = gradient.rows;
     cv::Mat bits(gradient.size(), CV_8U, cv::Scalar(0));
     for (int y = 0; y < bits.rows; ++y) {
         const float* g = gradient.ptr<float>(y);
@@ -74,7 +76,7 @@ SpreadResponse::SpreadResponse(const cv::Mat& gradient, int pad)
     static const std::vector<cv::Mat> luts = similarityLuts();
 
     const cv::Mat spread3 = spreadBits(bits, -1, 1, -1, 1);
-    dense_.assign(kBins, cv::Mat());
+    dense_.resize(kBins);
     for (int o = 0; o < kBins; ++o) {
         cv::Mat r;
         cv::LUT(spread3, luts[static_cast<size_t>(o)], r);
@@ -91,7 +93,7 @@ SpreadResponse::SpreadResponse(const cv::Mat& gradient, int pad)
     screen_pad_ = (pad + 1) / 2 + 1;
     // 16 more zero columns on the right: row segments are summed in whole 16-byte vectors.
     const int mapW = gridWidth() + 2 * screen_pad_ + 16, mapH = gridHeight() + 2 * screen_pad_;
-    screen_.assign(static_cast<size_t>(kBins * 4), cv::Mat());
+    screen_.resize(static_cast<size_t>(kBins * 4));
     cv::Mat phase(mapH, mapW, CV_8U);
     for (int py = 0; py < 2; ++py)
         for (int px = 0; px < 2; ++px) {

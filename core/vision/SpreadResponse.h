@@ -30,7 +30,9 @@ public:
     SpreadResponse() = default;
     // gradient: unit gradient (CV_32FC2: nx, ny), zero where too weak to have an orientation.
     // pad: how far (px) template features may reach beyond the image.
-    SpreadResponse(const cv::Mat& gradient, int pad);
+    SpreadResponse(const cv::Mat& gradient, int pad) { compute(gradient, pad); }
+    // The same, in place (reusing the maps' buffers when the size is the same).
+    void compute(const cv::Mat& gradient, int pad);
 
     bool empty() const { return dense_.empty(); }
     int pad() const { return pad_; }
