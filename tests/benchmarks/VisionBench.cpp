@@ -287,9 +287,14 @@ int main(int argc, char** argv)
                 if (dist < bestD) { bestD = dist; best = static_cast<int>(d); }
             }
             if (best < 0 || bestD > 0.2 * radius[placed[i].name]) {
-                if (verbose)
-                    std::printf("  miss %s at (%.1f, %.1f) %.1f deg, C (%.1f, %.1f) origin (%.1f, %.1f)%s%s\n", placed[i].name.c_str(), E.u, E.v, E.deg, t->uv_C.x(), t->uv_C.y(), t->uv_origin.x(), t->uv_origin.y(),
-                                placed[i].covered ? " covered" : "", placed[i].partly_out ? " partly out" : "");
+                if (verbose) {
+                    const auto c = ctx.find(placed[i].id);
+                    const bool touching = c != ctx.end() && c->second.touching, onTop = c != ctx.end() && c->second.on_top;
+                    std::printf("  miss scene %d %s at (%.1f, %.1f) %.1f deg, C (%.1f, %.1f) origin (%.1f, %.1f)%s%s%s%s\n", sceneIndex,
+                                placed[i].name.c_str(), E.u, E.v, E.deg, t->uv_C.x(), t->uv_C.y(), t->uv_origin.x(), t->uv_origin.y(),
+                                placed[i].covered ? " covered" : "", placed[i].partly_out ? " partly out" : "",
+                                touching ? " touching" : "", onTop ? " lying on another" : "");
+                }
                 continue;
             }
             used[static_cast<size_t>(best)] = true;
