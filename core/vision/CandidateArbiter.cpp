@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 namespace visguide {
 
 namespace {
@@ -48,9 +46,10 @@ bool CandidateArbiter::showsEdgesInside(const Candidate& weak, const Candidate& 
         // merely crossing it does not count.
         const int xi = static_cast<int>(std::floor((x - 0.5) * 0.5 + 0.5));
         const int yi = static_cast<int>(std::floor((y - 0.5) * 0.5 + 0.5));
-        if (xi < 0 || yi < 0 || xi >= mask_.cols || yi >= mask_.rows)
+        if (xi < 2 || yi < 2 || xi >= mask_.cols - 2 || yi >= mask_.rows - 2)
             continue;
-        const float gx = mask_gx_.at<float>(yi, xi), gy = mask_gy_.at<float>(yi, xi);
+        double gx = 0, gy = 0;
+        maskGradient(xi, yi, gx, gy);
         const double g = std::hypot(gx, gy);
         if (g < 0.15)
             continue;
@@ -63,12 +62,26 @@ bool CandidateArbiter::showsEdgesInside(const Candidate& weak, const Candidate& 
 CandidateArbiter::CandidateArbiter(cv::Mat mask_level1, double max_belt_fraction, double max_filled_holes)
     : mask_(std::move(mask_level1)), max_belt_fraction_(max_belt_fraction), max_filled_holes_(max_filled_holes)
 {
-    // The mask as 0/1, smoothed over 3x3 so that a boundary reads over a pixel each side.
-    cv::Mat m, blurred;
-    mask_.convertTo(m, CV_32F, 1.0 / 255);
-    cv::blur(m, blurred, {3, 3});
-    cv::Sobel(blurred, mask_gx_, CV_32F, 1, 0, 3, 0.125);
-    cv::Sobel(blurred, mask_gy_, CV_32F, 0, 1, 3, 0.125);
+}
+
+void CandidateArbiter::maskGradient(int x, int y, double& gx, double& gy) const
+{
+    // The 0/1 mask smoothed over 3x3 (so that a boundary reads over a pixel each side), then
+    // the Sobel derivative / 8, at one pixel: only the few points deep inside another candidate
+    // ask, so no gradient image is made per frame.
+    double b[3][3];
+    for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+            int n = 0;
+            for (int v = y + j - 1; v <= y + j + 1; ++v) {
+                const uchar* row = mask_.ptr<uchar>(v);
+                for (int u = x + i - 1; u <= x + i + 1; ++u)
+                    n += row[u] ? 1 : 0;
+            }
+            b[j + 1][i + 1] = n / 9.0;
+        }
+    gx = (b[0][2] + 2 * b[1][2] + b[2][2] - b[0][0] - 2 * b[1][0] - b[2][0]) / 8;
+    gy = (b[2][0] + 2 * b[2][1] + b[2][2] - b[0][0] - 2 * b[0][1] - b[0][2]) / 8;
 }
 
 bool CandidateArbiter::verify(const Candidate& fd) const

@@ -30,8 +30,9 @@ private:
     // Of the weak candidate's edge points.
     static constexpr double kMaxEdgesShownInside = 0.04;
 
+    void maskGradient(int x, int y, double& gx, double& gy) const;
+
     cv::Mat mask_;
-    cv::Mat mask_gx_, mask_gy_;  // CV_32F gradient of the smoothed 0/1 mask
     double max_belt_fraction_, max_filled_holes_;
 };
 
