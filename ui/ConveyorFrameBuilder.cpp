@@ -50,8 +50,9 @@ ConveyorFrame ConveyorFrameBuilder::build(const CellEvent& ev) const {
             const TaughtClass& tc = cell_.taught(inst.model);
             const Grip& g = tc.grips.at(size_t(grip));
             const Eigen::Vector2d uv(inst.u, inst.v);
-            const Location X_vis_obj = instanceObjectFrame(
-                g.gs, calib_.pixelToVis(uv), calib_.pixelAngleToVisDeg(uv, inst.angle_deg));
+            const Location X_vis_obj =
+                instanceObjectFrame(g.gs, calib_.pixelToVis(uv),
+                                    calib_.pixelAngleToVisDeg(uv, inst.angle_deg), inst.scale);
             for (const FingerQuad& q : projectFingers(fingerprintsInVis(g, X_vis_obj), calib_)) {
                 CameraOverlay::Finger fo;
                 for (const auto& c : q.uv) fo.corners_px << QPointF(c.x(), c.y());

@@ -2,16 +2,30 @@
 // model database (paper, section 5, step 2), locates every instance in IMG, runs the clear-grip
 // test over each class's grips and prints the collision-free grasp CF of each instance.
 //
+// Many images in one process: `--images A,B,...`, `--folder DIR` (its images sorted by name),
+// `--video FILE` or `--camera N` (OpenCV VideoCapture), at most `--frames N` of them. The classes
+// are installed once; each image is then reported as it is done: with --json one JSON document
+// per line (the fields below, compact, plus "frame"), else the text block of one image. An image
+// that cannot be had (a file that does not decode, a size the calibration is not for) is reported
+// in its place, as {"image", "frame", "error"} and one line on stderr, and the run goes on; the
+// exit status is then 2.
+//
 // JSON (a public contract: fields are added, never renamed or dropped):
 // {"image", "width", "height", "instances": [{"model", "score", "u", "v", "angle", "x", "y",
 //  "rz", "grips": [{"grip", "clear", "location": {"x","y","z","yaw","pitch","roll"},
 //  "fingers": [{"background", "clearance_mm", "visible"}], ...}], "grip", "pick", ...}], ...}
 // u, v, angle: the instance's object frame (model frame: C and MIA) in pixels, angle from +u
-// towards +v; x, y, rz: the same frame in the robot base. `grip` is the first grip (1-based)
-// that is clear and reachable, or null; `pick` its tool location, or null.
+// towards +v; x, y, rz: the same frame in the robot base; scale its size relative to the trained
+// part (the grips' offsets are scaled by it). `grip` is the first grip (1-based) that is clear
+// and reachable, or null; `pick` its tool location, or null.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
+#include "camera/ImageListSource.h"
+#include "camera/VideoCaptureSource.h"
 #include "cli/CliSupport.h"
 #include "cli/CommandLine.h"
 #include "picking/PickPlanner.h"
@@ -26,74 +40,113 @@ nlohmann::json gripJson(const GripPlan& g) {
                              {"visible", f.visible},
                              {"pixels", f.pixels},
                              {"foreground_pixels", f.foreground_pixels}};
-        fj["clearance_mm"] = std::isfinite(f.clearance_mm) ? nlohmann::json(rounded(f.clearance_mm, 4))
-                                                           : nlohmann::json(nullptr);
+        fj["clearance_mm"] = std::isfinite(f.clearance_mm)
+                                 ? nlohmann::json(rounded(f.clearance_mm, 4))
+                                 : nlohmann::json(nullptr);
         fingers.push_back(fj);
     }
-    return {{"grip", g.number},       {"turn", g.turn},
-            {"clear", g.clear},       {"reachable", g.reachable},
+    return {{"grip", g.number},
+            {"turn", g.turn},
+            {"clear", g.clear},
+            {"reachable", g.reachable},
             {"location", locationJson(g.X_base_tool)},
-            {"fingers", fingers},     {"reason", g.reason}};
+            {"fingers", fingers},
+            {"reason", g.reason}};
 }
 
-int runLocate(const CommandLine& args) {
-    args.allowOnly({"--db", "--calib", "--image", "--json", "--robot", "--tool"});
-    const std::string image_path = args.value("--image");
-    const cv::Mat image = readGreyImage(image_path);
-    const Calibration calib = readCalibration(args.value("--calib"));
-    requireImageMatchesCalibration(image, calib);
-    const ModelDatabase db = openDatabase(args.value("--db"), OpenMode::ReadOnly);
-    const std::vector<PartClassRecord> classes = db.loadAll();
-    if (classes.empty()) throw UsageError("the database " + db.path() + " holds no part class");
-    PickSettings settings;
-    settings.robot_model = args.valueOr("--robot", "cobra-s800");
-    settings.X_flange_tool = toolOption(args);
-    std::unique_ptr<PickPlanner> planner;
+// The image source a run reads: one --image, or one of the many-image options.
+struct LocateInput {
+    std::string single;                   // --image
+    std::unique_ptr<ImageSource> source;  // --images, --folder, --video, --camera
+    long max_frames = -1;                 // --frames; -1: every image the source has
+};
+
+LocateInput openInput(const CommandLine& args) {
+    const std::vector<std::string> kinds{"--image", "--images", "--folder", "--video", "--camera"};
+    std::string given;
+    for (const std::string& k : kinds) {
+        if (!args.has(k)) continue;
+        if (!given.empty())
+            throw UsageError("options " + given + " and " + k + " both name the images: give one");
+        given = k;
+    }
+    if (given.empty())
+        throw UsageError(
+            "missing the images: give --image, --images, --folder, --video or "
+            "--camera");
+    LocateInput in;
+    if (args.has("--frames")) {
+        const double n = args.number("--frames", 1, 1e9);
+        if (n != std::floor(n)) throw UsageError("option --frames must be a whole number");
+        in.max_frames = static_cast<long>(n);
+    }
     try {
-        planner = std::make_unique<PickPlanner>(calib, classes, settings);
-    } catch (const std::invalid_argument& e) {
+        if (given == "--image") {
+            in.single = args.value("--image");
+        } else if (given == "--images") {
+            std::vector<std::string> paths;
+            std::stringstream list(args.value("--images"));
+            for (std::string p; std::getline(list, p, ',');)
+                if (!p.empty()) paths.push_back(p);
+            if (paths.empty()) throw UsageError("option --images lists no file");
+            in.source = std::make_unique<ImageListSource>(paths);
+        } else if (given == "--folder") {
+            in.source = std::make_unique<ImageListSource>(
+                ImageListSource::fromFolder(args.value("--folder")));
+        } else if (given == "--video") {
+            in.source = VideoCaptureSource::openVideo(args.value("--video"));
+        } else {
+            const double index = args.number("--camera", 0, 1000);
+            if (index != std::floor(index))
+                throw UsageError("option --camera must be a device index (0, 1, ...)");
+            in.source = VideoCaptureSource::openCamera(static_cast<int>(index));
+        }
+    } catch (const UsageError&) {
+        throw;
+    } catch (const std::exception& e) {
         throw UsageError(e.what());
     }
-    const PickPlan plan = planner->plan(image);
+    return in;
+}
 
-    if (args.has("--json")) {
-        nlohmann::json doc;
-        doc["image"] = image_path;
-        doc["width"] = image.cols;
-        doc["height"] = image.rows;
-        doc["time_ms"] = rounded(plan.total_ms, 2);
-        doc["instances"] = nlohmann::json::array();
-        for (const InstancePlan& ip : plan.instances) {
-            const LocationTuple t = ip.X_base_obj.decompose();
-            nlohmann::json ij = {{"model", ip.instance.model},
-                                 {"score", rounded(ip.instance.score, 4)},
-                                 {"u", rounded(ip.instance.u, 4)},
-                                 {"v", rounded(ip.instance.v, 4)},
-                                 {"angle", rounded(ip.instance.angle_deg, 4)},
-                                 {"scale", rounded(ip.instance.scale, 5)},
-                                 {"symmetry_order", ip.instance.symmetry_order},
-                                 {"x", rounded(t.x, 4)},
-                                 {"y", rounded(t.y, 4)},
-                                 {"rz", rounded(ip.X_base_obj.headingDeg(), 4)}};
-            ij["grips"] = nlohmann::json::array();
-            for (const GripPlan& g : ip.grips) ij["grips"].push_back(gripJson(g));
-            if (ip.chosen >= 0) {
-                ij["grip"] = ip.grips[static_cast<size_t>(ip.chosen)].number;
-                ij["pick"] = locationJson(ip.grips[static_cast<size_t>(ip.chosen)].X_base_tool);
-                ij["why_none"] = nullptr;
-            } else {
-                ij["grip"] = nullptr;
-                ij["pick"] = nullptr;
-                ij["why_none"] = ip.why_none;
-            }
-            doc["instances"].push_back(ij);
+nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv::Mat& image) {
+    nlohmann::json doc;
+    doc["image"] = label;
+    doc["width"] = image.cols;
+    doc["height"] = image.rows;
+    doc["time_ms"] = rounded(plan.total_ms, 2);
+    doc["instances"] = nlohmann::json::array();
+    for (const InstancePlan& ip : plan.instances) {
+        const LocationTuple t = ip.X_base_obj.decompose();
+        nlohmann::json ij = {{"model", ip.instance.model},
+                             {"score", rounded(ip.instance.score, 4)},
+                             {"u", rounded(ip.instance.u, 4)},
+                             {"v", rounded(ip.instance.v, 4)},
+                             {"angle", rounded(ip.instance.angle_deg, 4)},
+                             {"scale", rounded(ip.instance.scale, 5)},
+                             {"symmetry_order", ip.instance.symmetry_order},
+                             {"x", rounded(t.x, 4)},
+                             {"y", rounded(t.y, 4)},
+                             {"rz", rounded(ip.X_base_obj.headingDeg(), 4)}};
+        ij["grips"] = nlohmann::json::array();
+        for (const GripPlan& g : ip.grips) ij["grips"].push_back(gripJson(g));
+        if (ip.chosen >= 0) {
+            ij["grip"] = ip.grips[static_cast<size_t>(ip.chosen)].number;
+            ij["pick"] = locationJson(ip.grips[static_cast<size_t>(ip.chosen)].X_base_tool);
+            ij["why_none"] = nullptr;
+        } else {
+            ij["grip"] = nullptr;
+            ij["pick"] = nullptr;
+            ij["why_none"] = ip.why_none;
         }
-        std::cout << doc.dump(2) << "\n";
-        return 0;
+        doc["instances"].push_back(ij);
     }
+    return doc;
+}
 
-    std::cout << image_path << ": " << plan.instances.size() << " instance(s) in "
-              << std::fixed << std::setprecision(1) << plan.total_ms << " ms\n";
+void printPlanText(const PickPlan& plan, const std::string& label) {
+    std::cout << label << ": " << plan.instances.size() << " instance(s) in " << std::fixed
+              << std::setprecision(1) << plan.total_ms << " ms\n";
     std::cout << std::left << std::setw(10) << "model" << std::right << std::setw(7) << "score"
               << std::setw(10) << "u" << std::setw(10) << "v" << std::setw(9) << "angle"
               << std::setw(10) << "x mm" << std::setw(10) << "y mm" << std::setw(9) << "rz"
@@ -103,9 +156,8 @@ int runLocate(const CommandLine& args) {
         std::cout << std::left << std::setw(10) << ip.instance.model << std::right
                   << std::setprecision(3) << std::setw(7) << ip.instance.score
                   << std::setprecision(2) << std::setw(10) << ip.instance.u << std::setw(10)
-                  << ip.instance.v << std::setw(9) << ip.instance.angle_deg << std::setw(10)
-                  << t.x << std::setw(10) << t.y << std::setw(9) << ip.X_base_obj.headingDeg()
-                  << "  ";
+                  << ip.instance.v << std::setw(9) << ip.instance.angle_deg << std::setw(10) << t.x
+                  << std::setw(10) << t.y << std::setw(9) << ip.X_base_obj.headingDeg() << "  ";
         if (ip.chosen >= 0) {
             const GripPlan& g = ip.grips[static_cast<size_t>(ip.chosen)];
             std::cout << "grip " << g.number << " at " << g.X_base_tool.toString(2) << "\n";
@@ -113,13 +165,86 @@ int runLocate(const CommandLine& args) {
             std::cout << "none: " << ip.why_none << "\n";
         }
     }
+}
+
+std::unique_ptr<PickPlanner> makePlanner(const CommandLine& args, const Calibration& calib) {
+    const ModelDatabase db = openDatabase(args.value("--db"), OpenMode::ReadOnly);
+    const std::vector<PartClassRecord> classes = db.loadAll();
+    if (classes.empty()) throw UsageError("the database " + db.path() + " holds no part class");
+    PickSettings settings;
+    settings.robot_model = args.valueOr("--robot", "cobra-s800");
+    settings.X_flange_tool = toolOption(args);
+    try {
+        return std::make_unique<PickPlanner>(calib, classes, settings);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+}
+
+// The many-image run: every image reported in turn, failures in their place.
+int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
+               const Calibration& calib, const PickPlanner& planner) {
+    const bool json = args.has("--json");
+    int failed = 0;
+    for (long frame = 0; source.hasNext() && (max_frames < 0 || frame < max_frames); ++frame) {
+        cv::Mat image;
+        std::string label;
+        try {
+            image = source.grab();
+            label = source.lastLabel();
+            requireImageMatchesCalibration(image, calib);
+        } catch (const std::exception& e) {
+            if (label.empty()) label = source.lastLabel();
+            ++failed;
+            const std::string what = e.what();
+            std::cerr << "visguide locate: "
+                      << (what.find(label) == std::string::npos ? label + ": " : "") << what
+                      << "\n";
+            if (json)
+                std::cout << nlohmann::json{{"image", label}, {"frame", frame}, {"error", e.what()}}
+                                 .dump()
+                          << std::endl;
+            if (dynamic_cast<const VideoSourceError*>(&e)) break;  // the stream ended
+            continue;
+        }
+        const PickPlan plan = planner.plan(image);
+        if (json) {
+            nlohmann::json doc = planJson(plan, label, image);
+            doc["frame"] = frame;
+            std::cout << doc.dump() << std::endl;
+        } else {
+            printPlanText(plan, label);
+            std::cout.flush();
+        }
+    }
+    return failed > 0 ? 2 : 0;
+}
+
+int runLocate(const CommandLine& args) {
+    args.allowOnly({"--db", "--calib", "--image", "--json", "--robot", "--tool", "--images",
+                    "--folder", "--video", "--camera", "--frames"});
+    LocateInput input = openInput(args);
+    cv::Mat image;
+    if (!input.source) image = readGreyImage(input.single);
+    const Calibration calib = readCalibration(args.value("--calib"));
+    if (!input.source) requireImageMatchesCalibration(image, calib);
+    const std::unique_ptr<PickPlanner> planner = makePlanner(args, calib);
+    if (input.source) return locateMany(args, *input.source, input.max_frames, calib, *planner);
+
+    const PickPlan plan = planner->plan(image);
+    if (args.has("--json"))
+        std::cout << planJson(plan, input.single, image).dump(2) << "\n";
+    else
+        printPlanText(plan, input.single);
     return 0;
 }
 
-const RegisterCommand reg{{"locate",
-                           "locate --db DB --calib CAL.yml --image IMG [--json] [--tool X,Y,Z,YAW,PITCH,ROLL]",
-                           {"--json"},
-                           runLocate}};
+const RegisterCommand reg{
+    {"locate",
+     "locate --db DB --calib CAL.yml --image IMG | --images A,B,... | --folder DIR | --video FILE "
+     "| --camera N [--frames N] [--json] [--tool X,Y,Z,YAW,PITCH,ROLL]",
+     {"--json"},
+     runLocate}};
 
 }  // namespace
 }  // namespace visguide::cli

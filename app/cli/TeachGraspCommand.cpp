@@ -34,9 +34,9 @@ void printTrace(const GraspTeaching& t) {
 }
 
 int runTeachGrasp(const CommandLine& args) {
-    args.allowOnly({"--db", "--name", "--image", "--calib", "--here", "--opening",
-                    "--finger-width", "--finger-height", "--safety-margin", "--robot", "--note",
-                    "--viewing", "--force", "--tool"});
+    args.allowOnly({"--db", "--name", "--image", "--calib", "--here", "--opening", "--finger-width",
+                    "--finger-height", "--safety-margin", "--robot", "--note", "--viewing",
+                    "--force", "--tool"});
     const std::string name = className(args.value("--name"));
     const std::vector<double> here = args.numbers("--here", 6);
     const Location pt_rob = Location::trans(here[0], here[1], here[2], here[3], here[4], here[5]);
@@ -77,8 +77,9 @@ int runTeachGrasp(const CommandLine& args) {
     requireImageMatchesCalibration(image, calib);
     ModelDatabase db = openDatabase(args.value("--db"), OpenMode::MustExist);
     const auto record = db.loadClass(name);
-    if (!record) throw UsageError("class '" + name + "' is not in " + args.value("--db") +
-                                  ": run visguide train first");
+    if (!record)
+        throw UsageError("class '" + name + "' is not in " + args.value("--db") +
+                         ": run visguide train first");
     ShapeModel model;
     try {
         model = ShapeModel::fromJson(record->model_json);
@@ -126,14 +127,15 @@ int runTeachGrasp(const CommandLine& args) {
         }
     }
     if (!inst)
-        throw UsageError("the model of '" + name + "' does not recognise the part under the tool in " +
+        throw UsageError("the model of '" + name +
+                         "' does not recognise the part under the tool in " +
                          args.value("--image"));
     const Eigen::Vector2d uv_inst(inst->u, inst->v);
     const double theta_teach = calib.pixelAngleToVisDeg(uv_inst, inst->angle_deg);
 
     GraspTeaching teaching;
     try {
-        teaching = teachGraspStyle(calib, pt_rob, p_vis_C, theta_teach);
+        teaching = teachGraspStyle(calib, pt_rob, p_vis_C, theta_teach, inst->scale);
     } catch (const std::exception& e) {
         throw UsageError(std::string("cannot learn a grasping style from --here: ") + e.what());
     }
@@ -141,14 +143,14 @@ int runTeachGrasp(const CommandLine& args) {
 
     // The fingerprint model on the teaching image: the grip is only taught when clear.
     const ClearGripImage clear_image(seg.mask, calib.mmPerPixel());
-    const GripClearance clearance =
-        clearGripTest(clear_image, calib, grip, calib.pixelToVis(uv_inst), theta_teach);
+    const GripClearance clearance = clearGripTest(
+        clear_image, calib, grip, calib.pixelToVis(uv_inst), theta_teach, inst->scale);
     std::cout << std::fixed << std::setprecision(3);
     for (size_t f = 0; f < clearance.fingers.size(); ++f) {
         const FingerClearance& fc = clearance.fingers[f];
         std::cout << "  finger " << f + 1 << ": background " << fc.background_fraction
-                  << ", clearance " << fc.clearance_mm << " mm" << (fc.visible ? "" : ", not visible")
-                  << "\n";
+                  << ", clearance " << fc.clearance_mm << " mm"
+                  << (fc.visible ? "" : ", not visible") << "\n";
     }
     if (!clearance.clear && !args.has("--force"))
         throw UsageError("the grip is not clear in " + args.value("--image") + ": " +
@@ -156,9 +158,9 @@ int runTeachGrasp(const CommandLine& args) {
 
     const int number = db.appendGrip(name, grip);
     printTrace(teaching);
-    std::cout << "taught grip " << number << " of '" << name << "': Gs_m = {x_off "
-              << grip.gs.x_off << ", y_off " << grip.gs.y_off << ", rz_off " << grip.gs.rz_off
-              << ", z_off " << grip.gs.z_off << "}, grip.trans = TRANS(0, 0, " << grip.gs.z_off
+    std::cout << "taught grip " << number << " of '" << name << "': Gs_m = {x_off " << grip.gs.x_off
+              << ", y_off " << grip.gs.y_off << ", rz_off " << grip.gs.rz_off << ", z_off "
+              << grip.gs.z_off << "}, grip.trans = TRANS(0, 0, " << grip.gs.z_off
               << ", 0, 180, 0), clear " << (clearance.clear ? "yes" : "no (forced)") << "\n";
     return 0;
 }
@@ -166,7 +168,8 @@ int runTeachGrasp(const CommandLine& args) {
 const RegisterCommand reg{
     {"teach-grasp",
      "teach-grasp --db DB --name NAME --image IMG --calib CAL.yml --here X,Y,Z,YAW,PITCH,ROLL "
-     "--opening MM --finger-width MM --finger-height MM [--safety-margin MM] [--tool X,Y,Z,YAW,PITCH,ROLL] "
+     "--opening MM --finger-width MM --finger-height MM [--safety-margin MM] [--tool "
+     "X,Y,Z,YAW,PITCH,ROLL] "
      "[--force]",
      {"--force"},
      runTeachGrasp}};

@@ -47,8 +47,9 @@ int ClearGripWindow::firstClear(const cv::Mat& image, const BeltModel& belt,
     calib_roi.image_width = roi.width;
     calib_roi.image_height = roi.height;
     const Eigen::Vector2d uv(inst.u - roi.x, inst.v - roi.y);
-    const auto results = clearGripTests(cgi, calib_roi, grips, calib_roi.pixelToVis(uv),
-                                        calib_roi.pixelAngleToVisDeg(uv, inst.angle_deg));
+    const auto results =
+        clearGripTests(cgi, calib_roi, grips, calib_roi.pixelToVis(uv),
+                       calib_roi.pixelAngleToVisDeg(uv, inst.angle_deg), inst.scale);
     return firstClearGrip(results);
 }
 

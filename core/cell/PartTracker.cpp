@@ -10,8 +10,7 @@ Location Track::predict(const Eigen::Vector2d& belt_dir_vis, double travel) cons
     return X_vis_obj.shift(d.x(), d.y(), 0);
 }
 
-PartTracker::PartTracker(const Eigen::Vector2d& belt_dir_vis, double gate_mm)
-    : gate_mm_(gate_mm) {
+PartTracker::PartTracker(const Eigen::Vector2d& belt_dir_vis, double gate_mm) : gate_mm_(gate_mm) {
     if (!(belt_dir_vis.norm() > 1e-9))
         throw std::invalid_argument("belt direction in vis must be a non-zero vector");
     if (!(gate_mm > 0)) throw std::invalid_argument("association gate must be > 0 mm");
@@ -39,6 +38,7 @@ int PartTracker::update(const Sighting& s) {
         t.sightings = 1;
         t.first_image = t.last_image = s.image_index;
         t.fix_wholly_in_view = s.wholly_in_view;
+        t.scale = s.scale;
         tracks_.push_back(t);
         return t.id;
     }
@@ -49,6 +49,7 @@ int PartTracker::update(const Sighting& s) {
         best->X_vis_obj = s.X_vis_obj;
         best->travel_mm = s.travel_mm;
         best->fix_wholly_in_view = s.wholly_in_view;
+        best->scale = s.scale;
     }
     return best->id;
 }
@@ -66,9 +67,9 @@ Location PartTracker::predict(int id, double travel_mm) const {
 }
 
 void PartTracker::remove(int id) {
-    tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                                 [id](const Track& t) { return t.id == id; }),
-                  tracks_.end());
+    tracks_.erase(
+        std::remove_if(tracks_.begin(), tracks_.end(), [id](const Track& t) { return t.id == id; }),
+        tracks_.end());
 }
 
 }  // namespace visguide

@@ -13,20 +13,22 @@ namespace visguide {
 
 struct Sighting {
     std::string class_name;
-    Location X_vis_obj;        // vis.loc as located in the image
-    double travel_mm = 0;      // belt travel (from the encoder) when the image was taken
+    Location X_vis_obj;    // vis.loc as located in the image
+    double travel_mm = 0;  // belt travel (from the encoder) when the image was taken
     int image_index = 0;
     bool wholly_in_view = true;  // the instance lies inside the image with a margin
+    double scale = 1;            // the instance's measured size relative to the trained part
 };
 
 struct Track {
     int id = 0;
     std::string class_name;
-    Location X_vis_obj;          // at travel_mm (the latest sighting wholly in view, else latest)
+    Location X_vis_obj;  // at travel_mm (the latest sighting wholly in view, else latest)
     double travel_mm = 0;
     int sightings = 0;
     int first_image = 0, last_image = 0;
     bool fix_wholly_in_view = false;
+    double scale = 1;            // of the fix
     double max_residual_mm = 0;  // largest distance between a sighting and its prediction
 
     // x_obj^vis(travel): the located pose carried by the belt since it was located.
@@ -34,7 +36,7 @@ struct Track {
 };
 
 class PartTracker {
-public:
+  public:
     // `belt_dir_vis`: the belt's travel direction in the vision frame (unit);
     // `gate_mm`: how far a sighting may lie from a track's prediction and still be that part.
     PartTracker(const Eigen::Vector2d& belt_dir_vis, double gate_mm);
@@ -50,7 +52,7 @@ public:
     void remove(int track_id);
     const Eigen::Vector2d& beltDirectionVis() const { return belt_dir_vis_; }
 
-private:
+  private:
     Eigen::Vector2d belt_dir_vis_;
     double gate_mm_;
     std::vector<Track> tracks_;

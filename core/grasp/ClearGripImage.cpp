@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
-
-#include <opencv2/imgproc.hpp>
 
 namespace visguide {
 namespace {
@@ -43,11 +42,13 @@ bool rowSpan(const FingerQuad& q, double v, double& u_lo, double& u_hi) {
 
 }  // namespace
 
-ClearGripImage::ClearGripImage(const cv::Mat& mask, double mm_per_px,
+ClearGripImage::ClearGripImage(const cv::Mat& mask, double mm_per_px, ClearGripTolerance tolerance)
+    : ClearGripImage(mask, cv::Mat(), mm_per_px, tolerance) {}
+
+ClearGripImage::ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px,
                                ClearGripTolerance tolerance)
     : mm_per_px_(mm_per_px), tolerance_(tolerance) {
-    if (mask.empty())
-        throw std::invalid_argument("ClearGripImage: the background mask is empty");
+    if (mask.empty()) throw std::invalid_argument("ClearGripImage: the background mask is empty");
     if (mask.type() != CV_8UC1) {
         std::ostringstream msg;
         msg << "ClearGripImage: the background mask must be CV_8U with one channel, got type "
@@ -66,14 +67,26 @@ ClearGripImage::ClearGripImage(const cv::Mat& mask, double mm_per_px,
     }
     width_ = mask.cols;
     height_ = mask.rows;
+    if (!roi.empty()) {
+        if (roi.type() != CV_8UC1 || roi.size() != mask.size()) {
+            std::ostringstream msg;
+            msg << "ClearGripImage: the region of interest must be CV_8U of the mask's size "
+                << width_ << "x" << height_ << ", got type " << roi.type() << " of " << roi.cols
+                << "x" << roi.rows;
+            throw std::invalid_argument(msg.str());
+        }
+        cv::Mat outside = roi == 0;
+        has_roi_ = cv::countNonZero(outside) > 0;
+        if (has_roi_) buildPrefix(outside, outside_prefix_);
+    }
 
-    cv::Mat fg = mask != 0;  // 255 / 0
+    cv::Mat fg = mask != 0;               // 255 / 0
+    if (has_roi_) fg.setTo(0, roi == 0);  // nothing is seen outside
     cv::Mat fg01;
     fg.convertTo(fg01, CV_8U, 1.0 / 255.0);
     // 3x3 sums (<= 9, no overflow); outside the image counts as background.
     cv::Mat sums;
-    cv::boxFilter(fg01, sums, CV_8U, cv::Size(3, 3), cv::Point(-1, -1), false,
-                  cv::BORDER_CONSTANT);
+    cv::boxFilter(fg01, sums, CV_8U, cv::Size(3, 3), cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
     solid_ = fg01 & (sums >= 2);  // a foreground pixel plus at least one foreground neighbour
     buildPrefix(fg01, fg_prefix_);
     buildPrefix(solid_, solid_prefix_);
@@ -102,7 +115,8 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad) const {
     double u_min = v_min, u_max = -v_min;
     for (const Eigen::Vector2d& p : quad.uv) {
         if (!p.allFinite())
-            throw std::invalid_argument("ClearGripImage::measureFinger: a finger corner is not finite");
+            throw std::invalid_argument(
+                "ClearGripImage::measureFinger: a finger corner is not finite");
         v_min = std::min(v_min, p.y());
         v_max = std::max(v_max, p.y());
         u_min = std::min(u_min, p.x());
@@ -122,6 +136,11 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad) const {
         const int u0 = std::max(0, static_cast<int>(std::ceil(lo)));
         const int u1 = std::min(width_ - 1, static_cast<int>(std::floor(hi)));
         if (u1 < u0) continue;
+        if (has_roi_ && countRow(outside_prefix_, v, u0, u1) > 0) {
+            r.visible = false;
+            const int outside = countRow(outside_prefix_, v, u0, u1);
+            r.pixels -= outside;  // the unseen pixels are not counted as background
+        }
         r.pixels += u1 - u0 + 1;
         r.foreground_pixels += countRow(fg_prefix_, v, u0, u1);
         const int s = countRow(solid_prefix_, v, u0, u1);

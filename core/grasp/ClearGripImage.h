@@ -27,11 +27,17 @@ struct ClearGripTolerance {
 };
 
 class ClearGripImage {
-public:
+  public:
     // mask: CV_8U, one channel, nonzero (255) = foreground part, 0 = background, as vision
     // segments it. mm_per_px: the calibration's scale (Calibration::mmPerPixel()). Throws
     // std::invalid_argument naming what is wrong with either.
     ClearGripImage(const cv::Mat& mask, double mm_per_px, ClearGripTolerance tolerance = {});
+    // The same inside a region of interest: `roi` CV_8U of the mask's size, non-zero inside
+    // (empty = the whole image). Outside it nothing is seen: a finger window reaching outside is
+    // not visible (as one cut by the image border: the grip's viewing rule decides) and only its
+    // pixels inside are counted. As beyond the image border, a part outside is not seen.
+    ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px,
+                   ClearGripTolerance tolerance = {});
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -42,7 +48,7 @@ public:
     // decision needs the grip's safety margin and viewing rule (clearGripTest).
     FingerClearance measureFinger(const FingerQuad& quad) const;
 
-private:
+  private:
     int countRow(const std::vector<int>& prefix, int v, int u0, int u1) const {
         const int* row = prefix.data() + static_cast<std::size_t>(v) * (width_ + 1);
         return row[u1 + 1] - row[u0];
@@ -52,11 +58,13 @@ private:
     int width_ = 0, height_ = 0;
     double mm_per_px_ = 0;
     ClearGripTolerance tolerance_;
-    cv::Mat solid_;                // CV_8U, 1 at solid foreground pixels
-    std::vector<int> fg_prefix_;   // per row: (width + 1) running counts
+    cv::Mat solid_;               // CV_8U, 1 at solid foreground pixels
+    std::vector<int> fg_prefix_;  // per row: (width + 1) running counts
     std::vector<int> solid_prefix_;
-    cv::Mat dist_to_solid_;        // CV_32F, px
-    cv::Mat depth_in_solid_;       // CV_32F, px, > 0 only at solid pixels
+    std::vector<int> outside_prefix_;  // per row, pixels outside the region of interest
+    bool has_roi_ = false;
+    cv::Mat dist_to_solid_;   // CV_32F, px
+    cv::Mat depth_in_solid_;  // CV_32F, px, > 0 only at solid pixels
     bool any_solid_ = false;
 };
 

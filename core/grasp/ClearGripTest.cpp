@@ -51,10 +51,11 @@ GripClearance clearGripTest(const ClearGripImage& image, const Grip& grip,
     return g;
 }
 
-GripClearance clearGripTest(const ClearGripImage& image, const Calibration& calib,
-                            const Grip& grip, const Eigen::Vector2d& p_vis_C_inst,
-                            double theta_inst_deg) {
-    const Location X_vis_obj = instanceObjectFrame(grip.gs, p_vis_C_inst, theta_inst_deg);
+GripClearance clearGripTest(const ClearGripImage& image, const Calibration& calib, const Grip& grip,
+                            const Eigen::Vector2d& p_vis_C_inst, double theta_inst_deg,
+                            double scale_inst) {
+    const Location X_vis_obj =
+        instanceObjectFrame(grip.gs, p_vis_C_inst, theta_inst_deg, scale_inst);
     GripClearance g =
         clearGripTest(image, grip, projectFingers(fingerprintsInVis(grip, X_vis_obj), calib));
     g.X_vis_obj = X_vis_obj;
@@ -64,11 +65,11 @@ GripClearance clearGripTest(const ClearGripImage& image, const Calibration& cali
 std::vector<GripClearance> clearGripTests(const ClearGripImage& image, const Calibration& calib,
                                           const MultipleFingerprintModel& mfgp,
                                           const Eigen::Vector2d& p_vis_C_inst,
-                                          double theta_inst_deg) {
+                                          double theta_inst_deg, double scale_inst) {
     std::vector<GripClearance> out;
     out.reserve(mfgp.size());
     for (const Grip& grip : mfgp)
-        out.push_back(clearGripTest(image, calib, grip, p_vis_C_inst, theta_inst_deg));
+        out.push_back(clearGripTest(image, calib, grip, p_vis_C_inst, theta_inst_deg, scale_inst));
     return out;
 }
 

@@ -32,10 +32,10 @@ class Calibration;
 
 struct GripClearance {
     std::vector<FingerClearance> fingers;
-    std::vector<FingerQuad> quads;   // the windows tested, in pixels (for display)
-    Location X_vis_obj;              // vis.loc of the instance for this grip
+    std::vector<FingerQuad> quads;  // the windows tested, in pixels (for display)
+    Location X_vis_obj;             // vis.loc of the instance for this grip
     bool clear = false;
-    std::string reason;              // why not clear, for the first failing finger; empty if clear
+    std::string reason;  // why not clear, for the first failing finger; empty if clear
 };
 
 // The decision for one grip from its finger windows in pixels.
@@ -43,17 +43,17 @@ GripClearance clearGripTest(const ClearGripImage& image, const Grip& grip,
                             const std::vector<FingerQuad>& quads);
 
 // The whole chain for one located instance and one grip: vis.loc from the instance's model
-// frame (origin p_vis_C_inst, angle theta_inst_deg CCW in vis), the fingerprints, their windows
-// through the calibration, then the test.
-GripClearance clearGripTest(const ClearGripImage& image, const Calibration& calib,
-                            const Grip& grip, const Eigen::Vector2d& p_vis_C_inst,
-                            double theta_inst_deg);
+// frame (origin p_vis_C_inst, angle theta_inst_deg CCW in vis, scale scale_inst: see
+// instanceObjectFrame), the fingerprints, their windows through the calibration, then the test.
+GripClearance clearGripTest(const ClearGripImage& image, const Calibration& calib, const Grip& grip,
+                            const Eigen::Vector2d& p_vis_C_inst, double theta_inst_deg,
+                            double scale_inst = 1);
 
 // All grips of MFGP_m for one instance, in the order taught.
 std::vector<GripClearance> clearGripTests(const ClearGripImage& image, const Calibration& calib,
                                           const MultipleFingerprintModel& mfgp,
                                           const Eigen::Vector2d& p_vis_C_inst,
-                                          double theta_inst_deg);
+                                          double theta_inst_deg, double scale_inst = 1);
 
 // CF: the index of the first clear grip, or -1 when none is clear.
 int firstClearGrip(const std::vector<GripClearance>& results);

@@ -38,12 +38,17 @@ Location teachObjectFrame(const GraspStyle& gs, const Eigen::Vector2d& p_vis_C) 
 }
 
 Location instanceObjectFrame(const GraspStyle& gs, const Eigen::Vector2d& p_vis_C_inst,
-                             double theta_inst_deg) {
+                             double theta_inst_deg, double scale_inst) {
     requireFinite(gs, "instanceObjectFrame");
     if (!p_vis_C_inst.allFinite() || !std::isfinite(theta_inst_deg))
         throw std::invalid_argument("instanceObjectFrame: the instance location is not finite");
+    if (!(scale_inst > 0 && scale_inst <= 10)) {
+        std::ostringstream msg;
+        msg << "instanceObjectFrame: the instance scale must be in (0, 10], got " << scale_inst;
+        throw std::invalid_argument(msg.str());
+    }
     const double d = theta_inst_deg - gs.teach_model_angle_deg;
-    const Eigen::Vector2d p_vis_G = p_vis_C_inst + rotate2d(d, {gs.x_off, gs.y_off});
+    const Eigen::Vector2d p_vis_G = p_vis_C_inst + scale_inst * rotate2d(d, {gs.x_off, gs.y_off});
     return Location::trans(p_vis_G.x(), p_vis_G.y(), 0, 0, 0, wrapDeg(d - gs.rz_off));
 }
 

@@ -9,6 +9,10 @@
 //   so pt.vis = T(p_G) Rz(-rz_off) T(0, 0, z_off) Ry(180) = X_vis_obj : grip.trans.
 // For a located instance turned by d = theta_inst - theta_teach about its model origin C_inst,
 // G turns with it: p_G = C_inst + R(d) (x_off, y_off), and the frame's heading is d - rz_off.
+// A grip is a point on the part: on an instance measured at scale s (its apparent size relative
+// to the trained part) the offset scales with it, p_G = C_inst + s R(d) (x_off, y_off): the pick
+// is the instance's similarity transform applied to the taught grasp. The fingers, the opening
+// and z_off do not scale (they are the gripper's, not the part's).
 #include <Eigen/Core>
 
 #include "geometry/Location.h"
@@ -23,10 +27,12 @@ Location gripTrans(const GraspStyle& gs);
 // -rz_off), p_vis_C the blob's centre of mass C.
 Location teachObjectFrame(const GraspStyle& gs, const Eigen::Vector2d& p_vis_C);
 
-// X_vis_obj for a located instance: its recognition-model frame has origin p_vis_C_inst and
-// angle theta_inst_deg (CCW in vis); d = theta_inst - gs.teach_model_angle_deg.
+// X_vis_obj for a located instance: its recognition-model frame has origin p_vis_C_inst,
+// angle theta_inst_deg (CCW in vis) and scale scale_inst; d = theta_inst -
+// gs.teach_model_angle_deg. Throws std::invalid_argument for a non-finite input or a scale
+// outside (0, 10].
 Location instanceObjectFrame(const GraspStyle& gs, const Eigen::Vector2d& p_vis_C_inst,
-                             double theta_inst_deg);
+                             double theta_inst_deg, double scale_inst = 1);
 
 // X_vis_tool = X_vis_obj : grip.trans: where the tool is, seen in vis.
 Location toolInVis(const Location& X_vis_obj, const GraspStyle& gs);

@@ -13,9 +13,16 @@ namespace visguide {
 
 GraspTeaching teachGraspStyle(const Location& X_base_vis, const Location& pt_rob,
                               const Eigen::Vector2d& p_vis_C, double teach_model_angle_deg,
-                              double max_tilt_deg) {
+                              double teach_model_scale, double max_tilt_deg) {
     if (!p_vis_C.allFinite() || !std::isfinite(teach_model_angle_deg))
-        throw std::invalid_argument("teachGraspStyle: the blob centre or model angle is not finite");
+        throw std::invalid_argument(
+            "teachGraspStyle: the blob centre or model angle is not finite");
+    if (!(teach_model_scale > 0 && teach_model_scale <= 10)) {
+        std::ostringstream msg;
+        msg << "teachGraspStyle: the model's scale on the part must be in (0, 10], got "
+            << teach_model_scale;
+        throw std::invalid_argument(msg.str());
+    }
     GraspTeaching t;
     t.pt_rob = pt_rob;
     t.pt_vis = X_base_vis.inverse() * pt_rob;
@@ -48,6 +55,9 @@ GraspTeaching teachGraspStyle(const Location& X_base_vis, const Location& pt_rob
     // with b near 180, the tool's heading is roll - yaw, which is what rz_off must carry.
     t.gs.rz_off = wrapDeg(t.arr_roll.roll - t.arr_roll.yaw);
     t.gs.teach_model_angle_deg = teach_model_angle_deg;
+    // rot_rz above is computed from the offsets as measured; only the stored style is scaled.
+    t.gs.x_off /= teach_model_scale;
+    t.gs.y_off /= teach_model_scale;
     return t;
 }
 

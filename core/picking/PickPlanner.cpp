@@ -9,8 +9,7 @@ namespace visguide {
 namespace {
 
 double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-        .count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The angles at which a part of this symmetry order looks the same.
@@ -93,7 +92,8 @@ InstancePlan PickPlanner::planInstance(const Instance& instance,
             plan.number = static_cast<int>(g) + 1;
             plan.turn = static_cast<int>(t);
             const double theta = out.theta_vis_deg + turns[t];
-            plan.clearance = clearGripTest(clear_image, calibration_, grip, out.p_vis_C, theta);
+            plan.clearance =
+                clearGripTest(clear_image, calibration_, grip, out.p_vis_C, theta, instance.scale);
             plan.X_vis_obj = plan.clearance.X_vis_obj;
             plan.X_base_tool = graspToolInBase(X_base_vis, plan.X_vis_obj, grip.gs);
             plan.clear = plan.clearance.clear;
@@ -123,12 +123,14 @@ InstancePlan PickPlanner::planInstance(const Instance& instance,
     return out;
 }
 
-PickPlan PickPlanner::plan(const cv::Mat& image) const {
+PickPlan PickPlanner::plan(const cv::Mat& image) const { return plan(image, cv::Mat()); }
+
+PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& roi) const {
     const auto t0 = std::chrono::steady_clock::now();
     PickPlan out;
-    out.segmentation = segmenter_.segment(image);
-    out.find = finder_.find(image);
-    const ClearGripImage clear_image(out.segmentation.mask, calibration_.mmPerPixel(),
+    out.segmentation = segmenter_.segment(image, roi);
+    out.find = finder_.find(image, roi);
+    const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),
                                      settings_.tolerance);
     for (const Instance& instance : out.find.instances)
         out.instances.push_back(planInstance(instance, clear_image));

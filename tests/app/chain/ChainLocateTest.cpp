@@ -4,6 +4,8 @@
 // whose first grip is blocked by a neighbour lying 0.4 mm from it.
 #include <cmath>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "CliRunner.h"
 
@@ -52,8 +54,8 @@ class ChainLocateTest : public QObject {
         for (const char* k : {"image", "width", "height", "instances"})
             if (!doc.contains(k)) return QString("document lacks %1").arg(k);
         for (const json& i : doc["instances"]) {
-            for (const char* k : {"model", "score", "u", "v", "angle", "x", "y", "rz", "grips",
-                                  "grip", "pick"})
+            for (const char* k :
+                 {"model", "score", "u", "v", "angle", "x", "y", "rz", "grips", "grip", "pick"})
                 if (!i.contains(k)) return QString("instance lacks %1").arg(k);
             if (!i["grips"].is_array() || i["grips"].empty()) return "instance without grips";
             for (const json& g : i["grips"]) {
@@ -77,8 +79,8 @@ class ChainLocateTest : public QObject {
     double calibTableZ() const {
         QFile f(cal_);
         if (!f.open(QIODevice::ReadOnly)) return 0;
-        const QRegularExpressionMatch m =
-            QRegularExpression("\\ntable_z:\\s*([-0-9.eE+]+)").match(QString::fromUtf8(f.readAll()));
+        const QRegularExpressionMatch m = QRegularExpression("\\ntable_z:\\s*([-0-9.eE+]+)")
+                                              .match(QString::fromUtf8(f.readAll()));
         return m.hasMatch() ? m.captured(1).toDouble() : 0;
     }
 
@@ -86,8 +88,7 @@ class ChainLocateTest : public QObject {
     static const json* chosenGrip(const json& inst) {
         if (inst["grip"].is_null()) return nullptr;
         for (const json& g : inst["grips"])
-            if (g["grip"] == inst["grip"] && g["clear"].get<bool>() &&
-                g.value("reachable", true))
+            if (g["grip"] == inst["grip"] && g["clear"].get<bool>() && g.value("reachable", true))
                 return &g;
         return nullptr;
     }
@@ -102,17 +103,29 @@ class ChainLocateTest : public QObject {
     }
 
     // pt.rob from the simulated operator for `row`'s style on part `part` of `scene`.
-    QString operatorHere(const QString& scene, int part, const GripRow& row, CliRun* out = nullptr) {
-        const QStringList a{"operator-here", "--scene", scene, "--part", QString::number(part),
-                            "--calib", cal_, "--gs", row.gs(), "--opening", row.opening,
-                            "--finger-width", row.finger_width, "--finger-height",
+    QString operatorHere(const QString& scene, int part, const GripRow& row,
+                         CliRun* out = nullptr) {
+        const QStringList a{"operator-here",
+                            "--scene",
+                            scene,
+                            "--part",
+                            QString::number(part),
+                            "--calib",
+                            cal_,
+                            "--gs",
+                            row.gs(),
+                            "--opening",
+                            row.opening,
+                            "--finger-width",
+                            row.finger_width,
+                            "--finger-height",
                             row.finger_height};
         const CliRun r = vg(a);
         if (out) *out = r;
         return r.code == 0 ? lineValue(r, "pt.rob") : QString();
     }
 
-private slots:
+  private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
         out_ = dir_.filePath("cell");
@@ -125,8 +138,8 @@ private slots:
         db_ = out_ + "/models.db";
         // Four classes, two grips each, taught through the CLI.
         for (const char* c : {"COIN", "TE", "LIG", "LA"})
-            QVERIFY2(QString::fromUtf8(r.out).contains(QRegularExpression(
-                         QString("\\n%1\\s+2\\s").arg(c))),
+            QVERIFY2(QString::fromUtf8(r.out).contains(
+                         QRegularExpression(QString("\\n%1\\s+2\\s").arg(c))),
                      qPrintable(QString::fromUtf8(r.out)));
     }
 
@@ -165,9 +178,11 @@ private slots:
                                i["v"].get<double>() - part["v"].get<double>()) < 3.0)
                     match = &i;
             if (!isClass(shape)) {
-                QVERIFY2(!match, qPrintable(QString("distractor %1 reported as %2")
-                                                .arg(QString::fromStdString(shape))
-                                                .arg(QString::fromStdString(match ? (*match)["model"].get<std::string>() : ""))));
+                QVERIFY2(!match,
+                         qPrintable(QString("distractor %1 reported as %2")
+                                        .arg(QString::fromStdString(shape))
+                                        .arg(QString::fromStdString(
+                                            match ? (*match)["model"].get<std::string>() : ""))));
                 continue;
             }
             ++classes;
@@ -190,13 +205,123 @@ private slots:
                 const json* g = chosenGrip(*match);
                 QVERIFY2(g, "grip names no clear, reachable entry");
                 double dang = 0;
-                QVERIFY(locationGap((*g)["location"], (*match)["pick"], &dang) < 1e-9 && dang < 1e-9);
+                QVERIFY(locationGap((*g)["location"], (*match)["pick"], &dang) < 1e-9 &&
+                        dang < 1e-9);
                 for (const json& f : (*g)["fingers"]) QVERIFY(f["visible"].get<bool>());
             }
         }
         QCOMPARE(int(doc["instances"].size()), classes);
-        qInfo("%s: %d parts located, worst x, y error %.3f mm", qPrintable(QFileInfo(scene).fileName()),
-              classes, worst);
+        qInfo("%s: %d parts located, worst x, y error %.3f mm",
+              qPrintable(QFileInfo(scene).fileName()), classes, worst);
+    }
+
+    // Many images in one process: --images, --folder and --video give one JSON document per
+    // line, each equal to the one-image locate of that image; a bad file is reported in its
+    // place and the run goes on, ending with exit 2.
+    void locate_manyImages_oneDocumentPerLine() {
+        QDir many(dir_.filePath("many"));
+        QVERIFY(many.mkpath("."));
+        const QString a = many.filePath("a_run01.png"), c = many.filePath("c_run02.png");
+        const QString bad = many.filePath("b_bad.png");
+        CliRun r;
+        QStringList args{"render", "--scene", samplesCell() + "/run_01.json", "--out", a};
+        VG_OK(r, args);
+        args =
+            QStringList{"render", "--scene", samplesCell() + "/run_02_touching.json", "--out", c};
+        VG_OK(r, args);
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("\x89PNG\r\n\x1a\n this is not an image");
+        }
+        const json single_a = locate(a), single_c = locate(c);
+        QVERIFY(single_a.is_object() && single_c.is_object());
+        QVERIFY(single_a["instances"].size() >= 3);
+
+        // The same instances, at the same place, as the one-image run.
+        auto sameAs = [](const json& line, const json& single, double tol_px) -> QString {
+            if (!line.contains("instances"))
+                return "no instances: " + QString::fromStdString(line.dump());
+            if (line["instances"].size() != single["instances"].size())
+                return QString("%1 instances, the one-image run found %2")
+                    .arg(line["instances"].size())
+                    .arg(single["instances"].size());
+            for (const json& i : single["instances"]) {
+                bool found = false;
+                for (const json& j : line["instances"])
+                    found |= j["model"] == i["model"] &&
+                             std::hypot(j["u"].get<double>() - i["u"].get<double>(),
+                                        j["v"].get<double>() - i["v"].get<double>()) < tol_px &&
+                             j["grip"] == i["grip"];
+                if (!found) return "missing " + QString::fromStdString(i.dump());
+            }
+            return {};
+        };
+        auto lines = [](const CliRun& run) {
+            std::vector<json> out;
+            for (const QByteArray& l : run.out.split('\n'))
+                if (!l.trimmed().isEmpty())
+                    out.push_back(json::parse(l.toStdString(), nullptr, false));
+            return out;
+        };
+        const QStringList common{"locate", "--json", "--db", db_, "--calib", cal_};
+
+        args = common + QStringList{"--images", a + "," + bad + "," + c};
+        r = vg(args);
+        QVERIFY2(r.code == 2, qPrintable(describe(r, args)));
+        QCOMPARE(r.errLines(), 1);
+        QVERIFY(r.errLine().contains("b_bad.png"));
+        std::vector<json> docs = lines(r);
+        QCOMPARE(int(docs.size()), 3);
+        QCOMPARE(docs[0]["image"].get<std::string>(), a.toStdString());
+        QCOMPARE(docs[0]["frame"].get<int>(), 0);
+        QString why = sameAs(docs[0], single_a, 1e-3);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        QVERIFY(docs[1].contains("error") && !docs[1].contains("instances"));
+        QCOMPARE(docs[1]["frame"].get<int>(), 1);
+        why = sameAs(docs[2], single_c, 1e-3);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+
+        // A folder, in the order of its file names; --frames stops early.
+        args = common + QStringList{"--folder", many.path()};
+        r = vg(args);
+        QCOMPARE(r.code, 2);
+        docs = lines(r);
+        QCOMPARE(int(docs.size()), 3);
+        QVERIFY2(sameAs(docs[0], single_a, 1e-3).isEmpty(), docs[0].dump().c_str());
+        QVERIFY2(sameAs(docs[2], single_c, 1e-3).isEmpty(), docs[2].dump().c_str());
+        args = common + QStringList{"--folder", many.path(), "--frames", "1"};
+        VG_OK(r, args);
+        QCOMPARE(int(lines(r).size()), 1);
+
+        // A video file (Motion JPEG, OpenCV's own writer): its frames in order.
+        const QString video = dir_.filePath("run.avi");
+        {
+            cv::VideoWriter writer(video.toStdString(), cv::CAP_OPENCV_MJPEG,
+                                   cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 5,
+                                   cv::Size(1280, 1024), true);  // its grey mode writes bad JPEG
+            QVERIFY(writer.isOpened());
+            for (const QString& png : {a, c})
+                writer.write(cv::imread(png.toStdString(), cv::IMREAD_COLOR));
+        }
+        args = common + QStringList{"--video", video};
+        VG_OK(r, args);
+        docs = lines(r);
+        QCOMPARE(int(docs.size()), 2);
+        // JPEG compression moves edges a little: the instances are the same, to 0.3 px.
+        why = sameAs(docs[0], single_a, 0.3);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        why = sameAs(docs[1], single_c, 0.3);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+
+        // Text mode: one block per image; two sources at once are refused.
+        args = QStringList{"locate", "--db", db_, "--calib", cal_, "--images", a + "," + c};
+        VG_OK(r, args);
+        QCOMPARE(int(r.out.count("instance(s) in")), 2);
+        args = common + QStringList{"--image", a, "--folder", many.path()};
+        r = vg(args);
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.errLines(), 1);
     }
 
     void teachThenLocate_onTheSameImageReturnsHere() {
@@ -211,10 +336,11 @@ private slots:
             const QString here = operatorHere(scene, 0, row);
             QVERIFY(!here.isEmpty());
             const QStringList h = here.split(',');
-            const json want = {{"x", h[0].toDouble()},   {"y", h[1].toDouble()},
-                               {"z", h[2].toDouble()},   {"yaw", h[3].toDouble()},
+            const json want = {{"x", h[0].toDouble()},     {"y", h[1].toDouble()},
+                               {"z", h[2].toDouble()},     {"yaw", h[3].toDouble()},
                                {"pitch", h[4].toDouble()}, {"roll", h[5].toDouble()}};
-            if (!located.count(row.cls)) located[row.cls] = locate(out_ + "/train_" + row.cls + ".png");
+            if (!located.count(row.cls))
+                located[row.cls] = locate(out_ + "/train_" + row.cls + ".png");
             const json& doc = located[row.cls];
             QVERIFY(doc.is_object());
             QCOMPARE(int(doc["instances"].size()), 1);
@@ -233,8 +359,11 @@ private slots:
             worst_mm = std::max(worst_mm, dmm);
             worst_deg = std::max(worst_deg, dang);
             QVERIFY2(dmm < 0.05 && dang < 0.05,
-                     qPrintable(QString("%1 grip %2: %3 mm, %4 deg from HERE").arg(row.cls).arg(k)
-                                    .arg(dmm).arg(dang)));
+                     qPrintable(QString("%1 grip %2: %3 mm, %4 deg from HERE")
+                                    .arg(row.cls)
+                                    .arg(k)
+                                    .arg(dmm)
+                                    .arg(dang)));
             if (k == 1) {
                 // The taught grip was clear on its image, so it is CF there, and pick is HERE.
                 QCOMPARE(inst["grip"].get<int>(), 1);
@@ -264,17 +393,22 @@ private slots:
         }
         CliRun r;
         QVERIFY(!operatorHere(alone, 0, coin[0], &r).isEmpty());
-        const QStringList c1 = lineValue(r, "finger 1 clearance_mm").section("centre_base ", 1).split(',');
-        const QStringList c2 = lineValue(r, "finger 2 clearance_mm").section("centre_base ", 1).split(',');
+        const QStringList c1 =
+            lineValue(r, "finger 1 clearance_mm").section("centre_base ", 1).split(',');
+        const QStringList c2 =
+            lineValue(r, "finger 2 clearance_mm").section("centre_base ", 1).split(',');
         QCOMPARE(c1.size(), 2);
         const double x1 = c1[0].toDouble(), y1 = c1[1].toDouble();
         const double dx = x1 - c2[0].toDouble(), dy = y1 - c2[1].toDouble();
         const double n = std::hypot(dx, dy);
-        const double clearance = lineValue(r, "finger 1 clearance_mm").section(' ', 0, 0).toDouble();
+        const double clearance =
+            lineValue(r, "finger 1 clearance_mm").section(' ', 0, 0).toDouble();
         // The washer (radius 4.75) pushed out so that its edge is 0.4 mm from the COIN.
         const double shift = 4.75 - 2.0 - clearance + 0.4;
-        scene["parts"].push_back({{"shape", "WASHER"}, {"x", x1 + dx / n * shift},
-                                  {"y", y1 + dy / n * shift}, {"theta", 0}});
+        scene["parts"].push_back({{"shape", "WASHER"},
+                                  {"x", x1 + dx / n * shift},
+                                  {"y", y1 + dy / n * shift},
+                                  {"theta", 0}});
         const QString blocked = dir_.filePath("coin_blocked.json");
         {
             QFile f(blocked);

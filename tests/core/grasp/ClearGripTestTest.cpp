@@ -1,11 +1,9 @@
 // The clear-grip test (paper, section 5) on synthetic masks: 0.25 mm per pixel, 1280 x 1024.
 #include <QtTest>
-
 #include <cmath>
 #include <limits>
-#include <random>
-
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "calib/Calibration.h"
 #include "grasp/ClearGripImage.h"
@@ -75,8 +73,10 @@ bool insideConvex(const FingerQuad& q, const Eigen::Vector2d& p) {
         const double cr = (b - a).x() * (p - a).y() - (b - a).y() * (p - a).x();
         if (std::abs(cr) < 1e-12) continue;
         const int s = cr > 0 ? 1 : -1;
-        if (sign == 0) sign = s;
-        else if (s != sign) return false;
+        if (sign == 0)
+            sign = s;
+        else if (s != sign)
+            return false;
     }
     return true;
 }
@@ -86,7 +86,7 @@ bool insideConvex(const FingerQuad& q, const Eigen::Vector2d& p) {
 class ClearGripTestTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void clearance_handMadeMask_data() {
         QTest::addColumn<double>("u0");
         QTest::addColumn<double>("u1");
@@ -132,19 +132,25 @@ private slots:
         for (int t = 0; t < 300; ++t) {
             const Eigen::Vector2d c(pu(rng), pv(rng));
             const double a = ang(rng), w = len(rng), h = len(rng);
-            const Eigen::Vector2d ex = rotate2d(a, {1, 0}) * w / 2, ey = rotate2d(a, {0, 1}) * h / 2;
+            const Eigen::Vector2d ex = rotate2d(a, {1, 0}) * w / 2,
+                                  ey = rotate2d(a, {0, 1}) * h / 2;
             const FingerQuad q{{c + ex + ey, c - ex + ey, c - ex - ey, c + ex - ey}};
             int pixels = 0, fg = 0;
             for (int v = std::max(0, int(c.y() - 60)); v <= std::min(1023, int(c.y() + 60)); ++v)
-                for (int u = std::max(0, int(c.x() - 60)); u <= std::min(1279, int(c.x() + 60)); ++u)
+                for (int u = std::max(0, int(c.x() - 60)); u <= std::min(1279, int(c.x() + 60));
+                     ++u)
                     if (insideConvex(q, Eigen::Vector2d(u, v))) {
                         ++pixels;
                         fg += mask.at<uchar>(v, u) != 0;
                     }
             const FingerClearance f = image.measureFinger(q);
             QVERIFY2(std::abs(f.pixels - pixels) <= 0 && f.foreground_pixels == fg,
-                     qPrintable(QString("window %1: %2/%3 vs %4/%5").arg(t).arg(f.pixels)
-                                    .arg(f.foreground_pixels).arg(pixels).arg(fg)));
+                     qPrintable(QString("window %1: %2/%3 vs %4/%5")
+                                    .arg(t)
+                                    .arg(f.pixels)
+                                    .arg(f.foreground_pixels)
+                                    .arg(pixels)
+                                    .arg(fg)));
             // Anything but noise under the window makes the clearance negative.
             if (f.foreground_pixels > f.noise_pixels) QVERIFY(f.clearance_mm < 0);
         }
@@ -162,7 +168,8 @@ private slots:
                 QCOMPARE(f.foreground_pixels, 0);
                 QCOMPARE(f.background_fraction, 1.0);
                 // 2 mm beside the part, to within a pixel of rasterisation.
-                QVERIFY2(std::abs(f.clearance_mm - 2.0) < 0.3, qPrintable(QString::number(f.clearance_mm)));
+                QVERIFY2(std::abs(f.clearance_mm - 2.0) < 0.3,
+                         qPrintable(QString::number(f.clearance_mm)));
             }
         }
     }
@@ -240,14 +247,20 @@ private slots:
         fillPart(base, calib);
         const Eigen::Vector2d c0 = calib.visToPixel(kC + Eigen::Vector2d(0, 9));  // finger 0
         const int u = int(std::lround(c0.x())), v = int(std::lround(c0.y()));
-        struct Case { const char* name; std::vector<cv::Point> px; bool clear; };
+        struct Case {
+            const char* name;
+            std::vector<cv::Point> px;
+            bool clear;
+        };
         const std::vector<Case> cases = {
             {"one speck", {{u, v}}, true},
             {"two specks apart", {{u - 5, v}, {u + 5, v + 3}}, true},
             {"three specks: over tolerance", {{u - 5, v}, {u + 5, v + 3}, {u, v - 4}}, false},
             {"smallest part: 2 pixels", {{u, v}, {u + 1, v}}, false},
             {"diagonal pair", {{u, v}, {u + 1, v + 1}}, false},
-            {"thin line 1 px wide", {{u - 3, v}, {u - 2, v}, {u - 1, v}, {u, v}, {u + 1, v}}, false},
+            {"thin line 1 px wide",
+             {{u - 3, v}, {u - 2, v}, {u - 1, v}, {u, v}, {u + 1, v}},
+             false},
         };
         for (const Case& c : cases) {
             cv::Mat mask = base.clone();
@@ -308,6 +321,52 @@ private slots:
         QVERIFY(!clearGripTest(image2, calib, grip, C, 0).clear);
     }
 
+    void clearGrip_regionOfInterest_outsideIsOutOfView() {
+        const Calibration calib = syntheticCalibration();
+        cv::Mat mask = emptyMask();
+        fillPart(mask, calib);
+        const Eigen::Vector2d uv_C = calib.visToPixel(kC);
+        // The region of interest ends between the part and finger 0 (fingers lie 2 mm beside
+        // the part's long sides, along v): the inside is everything below that row.
+        Grip grip = partGrip();
+        const ClearGripImage whole(mask, calib.mmPerPixel());
+        const GripClearance g_whole = clearGripTest(whole, calib, grip, kC, 0);
+        QVERIFY2(g_whole.clear, g_whole.reason.c_str());
+        int outside_finger = -1;
+        double v_cut = 0;
+        for (int f = 0; f < 2; ++f) {
+            const double v = g_whole.quads[f].uv[0].y();
+            if (v < uv_C.y()) {
+                outside_finger = f;
+                v_cut = std::max({g_whole.quads[f].uv[0].y(), g_whole.quads[f].uv[1].y(),
+                                  g_whole.quads[f].uv[2].y(), g_whole.quads[f].uv[3].y()}) -
+                        4;
+            }
+        }
+        QVERIFY(outside_finger >= 0);
+        cv::Mat roi = cv::Mat::zeros(mask.size(), CV_8U);
+        roi.rowRange(int(std::ceil(v_cut)), roi.rows).setTo(255);
+        // A part outside the region of interest, under finger 0: not seen.
+        cv::Mat mask_with_outside = mask.clone();
+        mask_with_outside.rowRange(0, int(v_cut) - 2).setTo(255);
+        const ClearGripImage image(mask_with_outside, roi, calib.mmPerPixel());
+        GripClearance g = clearGripTest(image, calib, grip, kC, 0);
+        QVERIFY(!g.fingers[size_t(outside_finger)].visible);
+        QVERIFY(g.fingers[size_t(1 - outside_finger)].visible);
+        QVERIFY(!g.clear);
+        QVERIFY2(g.reason.find("outside the field of view") != std::string::npos, g.reason.c_str());
+        QCOMPARE(g.fingers[size_t(outside_finger)].foreground_pixels, 0);  // nothing seen there
+        QVERIFY(g.fingers[size_t(outside_finger)].pixels > 0);
+        QVERIFY(g.fingers[size_t(outside_finger)].pixels <
+                g_whole.fingers[size_t(outside_finger)].pixels);
+        grip.viewing = FingerViewing::OutsideIsClear;
+        g = clearGripTest(image, calib, grip, kC, 0);
+        QVERIFY2(g.clear, g.reason.c_str());
+        // A roi of the wrong size is refused.
+        QVERIFY_EXCEPTION_THROWN(ClearGripImage(mask, cv::Mat::zeros(10, 10, CV_8U), 0.25),
+                                 std::invalid_argument);
+    }
+
     void collisionFreeGrasp_isTheFirstClearGrip() {
         const Calibration calib = syntheticCalibration();
         cv::Mat mask = emptyMask();
@@ -316,10 +375,10 @@ private slots:
         fillVisRect(mask, calib, kC + Eigen::Vector2d(0, 10), 30, 10, 0);
         const ClearGripImage image(mask, calib.mmPerPixel());
         Grip across = partGrip();
-        Grip along = partGrip();     // closing along the 30 mm side: y_n = +x_vis at rz_off 90
+        Grip along = partGrip();  // closing along the 30 mm side: y_n = +x_vis at rz_off 90
         along.gs.rz_off = 90;
         along.opening_mm = 34;
-        Grip offset = partGrip();    // across the width but at G shifted, still blocked
+        Grip offset = partGrip();  // across the width but at G shifted, still blocked
         offset.gs.x_off = 8;
         const MultipleFingerprintModel mfgp = {across, offset, along, along};
         const auto results = clearGripTests(image, calib, mfgp, kC, 0);
