@@ -29,6 +29,11 @@ void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& cal
                          std::to_string(image.rows) + " but the calibration is for " +
                          std::to_string(calib.image_width) + "x" +
                          std::to_string(calib.image_height));
+    try {
+        calib.roi.requireInside(image.cols, image.rows);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("the calibration's ") + e.what());
+    }
 }
 
 ModelDatabase openDatabase(const std::string& path, OpenMode mode) {

@@ -43,7 +43,8 @@ Eigen::Matrix2d jacobianOf(const Eigen::Matrix3d& H, const Eigen::Vector2d& p) {
 
 double readNumber(const cv::FileStorage& fs, const std::string& key, const std::string& source) {
     const cv::FileNode node = fs[key];
-    if (node.empty() || node.isNone()) throw std::runtime_error(source + ": missing key '" + key + "'");
+    if (node.empty() || node.isNone())
+        throw std::runtime_error(source + ": missing key '" + key + "'");
     if (!node.isReal() && !node.isInt())
         throw std::runtime_error(source + ": key '" + key + "' is not a number");
     const double v = static_cast<double>(node);
@@ -62,7 +63,8 @@ int readInt(const cv::FileStorage& fs, const std::string& key, const std::string
 std::string readString(const cv::FileStorage& fs, const std::string& key,
                        const std::string& source) {
     const cv::FileNode node = fs[key];
-    if (node.empty() || node.isNone()) throw std::runtime_error(source + ": missing key '" + key + "'");
+    if (node.empty() || node.isNone())
+        throw std::runtime_error(source + ": missing key '" + key + "'");
     if (!node.isString()) throw std::runtime_error(source + ": key '" + key + "' is not a string");
     return static_cast<std::string>(node);
 }
@@ -72,9 +74,11 @@ Calibration parse(const std::string& yaml, const std::string& source) {
         throw std::runtime_error(source + ": is empty, not a calibration YAML");
     cv::FileStorage fs;
     try {
-        fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+        fs.open(yaml,
+                cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     } catch (const cv::Exception& e) {
-        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) + ")");
+        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) +
+                                 ")");
     }
     if (!fs.isOpened() || !fs.root().isMap())
         throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (no top-level map)");
@@ -98,7 +102,8 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     try {
         hnode >> H;
     } catch (const cv::Exception& e) {
-        throw std::runtime_error(source + ": key 'H_base_px' is not an OpenCV matrix (" + oneLine(e.err) + ")");
+        throw std::runtime_error(source + ": key 'H_base_px' is not an OpenCV matrix (" +
+                                 oneLine(e.err) + ")");
     }
     if (H.rows != 3 || H.cols != 3 || H.channels() != 1)
         throw std::runtime_error(source + ": key 'H_base_px' must be a 3x3 matrix, got " +
@@ -126,6 +131,29 @@ Calibration parse(const std::string& yaml, const std::string& source) {
         cal.residuals_mm.push_back(v);
     }
 
+    const cv::FileNode roinode = fs["roi_polygon"];
+    if (!roinode.empty() && !roinode.isNone()) {
+        if (!roinode.isSeq())
+            throw std::runtime_error(source + ": key 'roi_polygon' is not a sequence");
+        std::vector<double> v;
+        for (const cv::FileNode& item : roinode) {
+            if (!item.isReal() && !item.isInt())
+                throw std::runtime_error(source + ": key 'roi_polygon' holds a non-number");
+            v.push_back(static_cast<double>(item));
+        }
+        if (v.size() % 2 != 0)
+            throw std::runtime_error(source + ": key 'roi_polygon' holds " +
+                                     std::to_string(v.size()) + " numbers, not U,V pairs");
+        std::vector<cv::Point2d> polygon;
+        for (size_t i = 0; i + 1 < v.size(); i += 2) polygon.emplace_back(v[i], v[i + 1]);
+        try {
+            cal.roi = RegionOfInterest(polygon);
+            cal.roi.requireInside(cal.image_width, cal.image_height);
+        } catch (const std::invalid_argument& e) {
+            throw std::runtime_error(source + ": key 'roi_polygon': " + e.what());
+        }
+    }
+
     const Eigen::Matrix3d& M = cal.H_base_px;
     const double scale = M.norm();
     if (!(std::abs(M.determinant()) > 1e-12 * scale * scale * scale))
@@ -134,7 +162,8 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     if (cal.model != CalibrationModel::Homography) {
         const Eigen::RowVector3d bottom = M.row(2);
         if ((bottom - Eigen::RowVector3d(0, 0, 1)).norm() > 1e-12)
-            throw std::runtime_error(source + ": H_base_px of an " + std::string(calibrationModelName(cal.model)) +
+            throw std::runtime_error(source + ": H_base_px of an " +
+                                     std::string(calibrationModelName(cal.model)) +
                                      " map must end in the row 0 0 1");
         const Eigen::Matrix2d A = M.topLeftCorner<2, 2>();
         if (std::abs(A.determinant()) <= 1e-12 * A.squaredNorm())
@@ -144,7 +173,8 @@ Calibration parse(const std::string& yaml, const std::string& source) {
             const Eigen::Matrix2d AtA = A.transpose() * A;
             const double s2 = 0.5 * AtA.trace();
             if ((AtA - s2 * Eigen::Matrix2d::Identity()).norm() > 1e-9 * s2)
-                throw std::runtime_error(source + ": H_base_px is not a similarity (axes not "
+                throw std::runtime_error(source +
+                                         ": H_base_px is not a similarity (axes not "
                                          "orthogonal or scaled unequally)");
         }
     }
@@ -210,10 +240,11 @@ double Calibration::visAngleToPixelDeg(const Eigen::Vector2d& uv, double angle_v
 }
 
 std::string Calibration::toYaml() const {
-    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
-                                   cv::FileStorage::FORMAT_YAML);
-    fs.writeComment("VisGuide camera-robot calibration, the paper's to.cam[cam]. H_base_px maps "
-                    "pixels (u, v, 1) to base mm (x, y, 1).");
+    cv::FileStorage fs(
+        ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    fs.writeComment(
+        "VisGuide camera-robot calibration, the paper's to.cam[cam]. H_base_px maps "
+        "pixels (u, v, 1) to base mm (x, y, 1).");
     fs << "camera_name" << camera_name;
     fs << "model" << calibrationModelName(model);
     fs << "image_width" << image_width;
@@ -225,9 +256,16 @@ std::string Calibration::toYaml() const {
     fs << "H_base_px" << H;
     fs << "rms_mm" << rms_mm;
     fs << "residuals_mm" << residuals_mm;
+    if (!roi.isWholeImage()) {
+        fs.writeComment("Region of interest: polygon vertices u1, v1, u2, v2, ... in pixels");
+        std::vector<double> flat;
+        for (const cv::Point2d& p : roi.polygon()) flat.insert(flat.end(), {p.x, p.y});
+        fs << "roi_polygon" << flat;
+    }
     // Derived, for a reader of the file; load() recomputes them from H_base_px.
-    fs.writeComment("Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, "
-                    "pitch, roll");
+    fs.writeComment(
+        "Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, "
+        "pitch, roll");
     const LocationTuple t = X_base_vis().decompose();
     fs << "X_base_vis" << std::vector<double>{t.x, t.y, t.z, t.yaw, t.pitch, t.roll};
     fs << "mm_per_px" << mmPerPixel();
@@ -245,8 +283,8 @@ void Calibration::save(const std::string& path) const {
     // Written beside the target and renamed over it, so a crash never leaves half a file.
     std::random_device rd;
     const fs::path target(path);
-    const fs::path tmp = target.parent_path() /
-                         ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
+    const fs::path tmp =
+        target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw std::runtime_error("cannot write calibration file '" + path + "'");

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/RegionOfInterest.h"
 #include "geometry/Location.h"
 
 namespace visguide {
@@ -24,14 +25,16 @@ struct CalibrationPair {
 };
 
 class Calibration {
-public:
+  public:
     CalibrationModel model = CalibrationModel::Similarity;
     Eigen::Matrix3d H_base_px = Eigen::Matrix3d::Identity();  // (u, v, 1) -> (x, y, 1), any model
-    double table_z = 0;           // z of the calibrated plane in base (mm)
+    double table_z = 0;  // z of the calibrated plane in base (mm)
     int image_width = 1280, image_height = 1024;
-    double rms_mm = 0;            // RMS residual of the fit
+    double rms_mm = 0;                 // RMS residual of the fit
     std::vector<double> residuals_mm;  // per pair, in the order given
     std::string camera_name = "cam1";
+    // The part of the view that is belt or table (YAML key roi_polygon; absent = whole image).
+    RegionOfInterest roi;
 
     Eigen::Vector2d pixelToBase(const Eigen::Vector2d& uv) const;
     Eigen::Vector2d baseToPixel(const Eigen::Vector2d& xy) const;
@@ -41,7 +44,7 @@ public:
     Eigen::Matrix2d jacobianBasePx(const Eigen::Vector2d& uv) const;
     Eigen::Vector2d imageCentre() const;  // ((width - 1) / 2, (height - 1) / 2) in pixels
 
-    Location X_base_vis() const;  // to.cam[cam]
+    Location X_base_vis() const;                                  // to.cam[cam]
     Eigen::Vector2d pixelToVis(const Eigen::Vector2d& uv) const;  // mm in vis
     Eigen::Vector2d visToPixel(const Eigen::Vector2d& p_vis) const;
     // A direction in the image (deg from +u towards +v) at pixel uv, as a CCW angle in vis.
@@ -49,7 +52,8 @@ public:
     double visAngleToPixelDeg(const Eigen::Vector2d& uv, double angle_vis_deg) const;
 
     // OpenCV FileStorage YAML; save() writes a temporary file and renames it over `path`, so a
-    // failure never leaves half a file. load() throws std::runtime_error naming the file and the problem.
+    // failure never leaves half a file. load() throws std::runtime_error naming the file and the
+    // problem.
     void save(const std::string& path) const;
     static Calibration load(const std::string& path);
     // The same YAML as text (for the model database).

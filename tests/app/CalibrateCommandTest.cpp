@@ -1,7 +1,6 @@
 // `visguide calibrate` run as a process: a good run prints the RMS and writes a loadable file;
 // every bad input exits 2 with one line on stderr and writes nothing.
 #include <QtTest>
-
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -95,6 +94,22 @@ std::vector<BadCase> badCases() {
         {"bad --table-z", good, with({"--table-z", "low"}), "option --table-z"},
         {"bad --image-size", good, with({"--image-size", "640"}), "option --image-size"},
         {"unknown option", good, with({"--fast", "1"}), "unknown option --fast"},
+        {"--roi and --roi-polygon", good,
+         with({"--roi", "0,0,10,10", "--roi-polygon", "0,0,9,0,0,9"}), "give one"},
+        {"--roi with 3 numbers", good, with({"--roi", "0,0,10"}),
+         "option --roi: region of interest"},
+        {"--roi empty", good, with({"--roi", "5,5,0,10"}), "the rectangle is empty"},
+        {"--roi outside the image", good,
+         with({"--image-size", "640,480", "--roi", "600,0,100,50"}),
+         "vertex 2 (699, 0) is outside the 640x480 image"},
+        {"--roi-polygon two vertices", good, with({"--roi-polygon", "0,0,10,10"}),
+         "at least 3 vertices, got 2"},
+        {"--roi-polygon word", good, with({"--roi-polygon", "0,0,10,ten,5,5"}),
+         "'ten' is not a finite number"},
+        {"--roi-polygon crossing", good, with({"--roi-polygon", "0,0,100,100,100,0,0,100"}),
+         "cross"},
+        {"--roi-polygon collinear", good, with({"--roi-polygon", "0,0,50,50,100,100"}),
+         "the polygon is empty"},
     };
 }
 
@@ -110,14 +125,17 @@ class CalibrateCommandTest : public QObject {
 
     std::vector<std::unique_ptr<BadRun>> bad_runs_;
 
-private slots:
+  private slots:
     void goodPairs_printsRmsAndWritesLoadableFile_data() {
         QTest::addColumn<QString>("model");
         QTest::addColumn<QString>("named");
         QTest::newRow("default") << QString() << "similarity";
-        QTest::newRow("similarity") << "similarity" << "similarity";
-        QTest::newRow("affine") << "affine" << "affine";
-        QTest::newRow("homography") << "homography" << "homography";
+        QTest::newRow("similarity") << "similarity"
+                                    << "similarity";
+        QTest::newRow("affine") << "affine"
+                                << "affine";
+        QTest::newRow("homography") << "homography"
+                                    << "homography";
     }
     void goodPairs_printsRmsAndWritesLoadableFile() {
         QFETCH(QString, model);
@@ -159,6 +177,45 @@ private slots:
         QCOMPARE(cal.image_height, 480);
     }
 
+    void roi_isStoredWithTheCalibration_data() {
+        QTest::addColumn<QStringList>("flags");
+        QTest::addColumn<QString>("polygon");
+        QTest::newRow("rectangle")
+            << QStringList{"--roi", "10,20,300,200"} << "10,20,309,20,309,219,10,219";
+        QTest::newRow("polygon") << QStringList{"--roi-polygon", "5,5,600,10,620,470,3,400.5"}
+                                 << "5,5,600,10,620,470,3,400.5";
+    }
+    void roi_isStoredWithTheCalibration() {
+        QFETCH(QStringList, flags);
+        QFETCH(QString, polygon);
+        QTemporaryDir dir;
+        const QString pairs = dir.filePath("pairs.csv"), cal_path = dir.filePath("cal.yml");
+        writeText(pairs, QByteArray::fromStdString(CalibrationPairsCsv::format(gridPairs())));
+        const Run r = runVisguide(QStringList{"calibrate", "--pairs", pairs, "--out", cal_path,
+                                              "--image-size", "640,480"} +
+                                  flags);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("roi_polygon " + polygon + " (4 vertices)\n"), qPrintable(r.out));
+        const Calibration cal = Calibration::load(cal_path.toStdString());
+        QCOMPARE(QString::fromStdString(cal.roi.toString()), polygon);
+        const cv::Mat mask = cal.roi.mask(640, 480);
+        QVERIFY(mask.at<uchar>(100, 100) != 0);
+        QVERIFY(mask.at<uchar>(470, 630) == 0);
+    }
+
+    void noRoi_isTheWholeImage_andPrintsNoRoiLine() {
+        QTemporaryDir dir;
+        const QString pairs = dir.filePath("pairs.csv"), cal_path = dir.filePath("cal.yml");
+        writeText(pairs, QByteArray::fromStdString(CalibrationPairsCsv::format(gridPairs())));
+        const Run r = runVisguide({"calibrate", "--pairs", pairs, "--out", cal_path});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(!r.out.contains("roi"), qPrintable(r.out));
+        QVERIFY(Calibration::load(cal_path.toStdString()).roi.isWholeImage());
+        QFile f(cal_path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(!f.readAll().contains("roi_polygon"));
+    }
+
     // Starting visguide costs most of a second (loading the libraries), so the bad-input runs
     // are all started at once here and the rows below check what each one did.
     void initTestCase() {
@@ -194,7 +251,8 @@ private slots:
         QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
         QVERIFY(!QFile::exists(job.cal_path));
         // Nothing else either (no temporary left behind).
-        QCOMPARE(QDir(job.dir.path()).entryList(QDir::Files | QDir::Hidden).size(), c.csv.isNull() ? 0 : 1);
+        QCOMPARE(QDir(job.dir.path()).entryList(QDir::Files | QDir::Hidden).size(),
+                 c.csv.isNull() ? 0 : 1);
     }
 
     void badInput_leavesExistingCalibrationUntouched() {

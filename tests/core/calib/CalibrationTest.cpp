@@ -1,7 +1,6 @@
 // The Calibration object: the vision frame vis and to.cam = X_base_vis derived from the fitted
 // map, pixel <-> vis <-> base consistency, angle conversion, and the YAML file with its errors.
 #include <QtTest>
-
 #include <cmath>
 #include <fstream>
 
@@ -42,9 +41,11 @@ Calibration fitted() {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
             const Eigen::Vector2d uv(50 + 390.0 * i, 40 + 310.0 * j);
-            pairs.push_back({uv, (H * uv.homogeneous()).hnormalized() + Eigen::Vector2d(0.01 * i, -0.01 * j)});
+            pairs.push_back(
+                {uv, (H * uv.homogeneous()).hnormalized() + Eigen::Vector2d(0.01 * i, -0.01 * j)});
         }
-    Calibration cal = CalibrationFit::fit(pairs, CalibrationModel::Similarity, -12.5, 1280, 1024, "cam2");
+    Calibration cal =
+        CalibrationFit::fit(pairs, CalibrationModel::Similarity, -12.5, 1280, 1024, "cam2");
     return cal;
 }
 
@@ -64,12 +65,48 @@ std::string replaceLine(std::string yaml, const std::string& key, const std::str
     return yaml.replace(at, end - at, line);
 }
 
+// A calibration file exactly as `visguide calibrate --pairs samples/cell/calib_pairs.csv` wrote it
+// before regions of interest, lenses and unknown image sizes: it must keep loading unchanged.
+const char* const kFileOfBefore = R"(%YAML:1.0
+---
+# VisGuide camera-robot calibration, the paper's to.cam[cam]. H_base_px maps pixels (u, v, 1) to base mm (x, y, 1).
+camera_name: cam1
+model: similarity
+image_width: 1280
+image_height: 1024
+table_z: 0.
+H_base_px: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 2.4999512139650948e-01, -6.0785178190093096e-06,
+       2.9013350189443759e+02, -6.0785178190127790e-06,
+       -2.4999512139650945e-01, 1.2787704127667114e+02, 0., 0., 1. ]
+rms_mm: 1.5856068146236364e-02
+residuals_mm: [ 2.0870218126420877e-02, 1.3254322593050158e-02,
+    1.4634778615767133e-02, 1.5497997701076557e-03,
+    1.2558842953492038e-02, 1.0400835571692711e-02,
+    2.7097041050729923e-02, 5.9069111767451393e-03,
+    1.2767827625440532e-02, 1.9478734371279578e-02,
+    6.8841112356251124e-03, 2.0596707943381226e-02,
+    9.0152977943274981e-03, 1.8445147068448065e-02,
+    6.3465624629619787e-03, 1.5431736351881687e-02,
+    2.9164507269661178e-02, 1.5554984739557557e-02,
+    1.0892522223261390e-02, 7.2673023105800554e-03,
+    1.9359873540179439e-02, 1.7762352321760863e-02 ]
+# Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, pitch, roll
+X_base_vis: [ 2.9013350189443759e+02, 1.2787704127667114e+02, 0., 0., 0.,
+    -1.3931208525604780e-03 ]
+mm_per_px: 2.4999512147040767e-01
+reflected: 1
+)";
+
 }  // namespace
 
 class CalibrationTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // Global rows: every test below that QFETCH_GLOBALs runs once per map.
     void initTestCase_data() {
         QTest::addColumn<Calibration>("cal");
@@ -78,11 +115,16 @@ private slots:
         affine << 0.251, 0.012, 290.0, -0.008, -0.247, 128.0, 0, 0, 1;
         Eigen::Matrix3d homography;
         homography << 0.25, 0.01, 290.0, 0.005, -0.25, 128.0, 2e-5, -1.5e-5, 1;
-        QTest::newRow("similarity mirrored yaw 0") << make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128)) << true;
-        QTest::newRow("similarity mirrored yaw 135") << make(CalibrationModel::Similarity, similarity(0.25, 135, true, -40, 300), 7.5) << true;
-        QTest::newRow("similarity upright yaw -90") << make(CalibrationModel::Similarity, similarity(0.4, -90, false, 10, 20), -3) << false;
+        QTest::newRow("similarity mirrored yaw 0")
+            << make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128)) << true;
+        QTest::newRow("similarity mirrored yaw 135")
+            << make(CalibrationModel::Similarity, similarity(0.25, 135, true, -40, 300), 7.5)
+            << true;
+        QTest::newRow("similarity upright yaw -90")
+            << make(CalibrationModel::Similarity, similarity(0.4, -90, false, 10, 20), -3) << false;
         QTest::newRow("affine mirrored") << make(CalibrationModel::Affine, affine, 2) << true;
-        QTest::newRow("homography mirrored") << make(CalibrationModel::Homography, homography) << true;
+        QTest::newRow("homography mirrored")
+            << make(CalibrationModel::Homography, homography) << true;
         QTest::newRow("fitted, table below base") << fitted() << true;
     }
 
@@ -136,16 +178,19 @@ private slots:
     void angles_mirroredCamera_turnTheOtherWay() {
         // yaw 0, mirrored: +u is +x_vis and +v is -y_vis, so an image angle (from +u towards
         // +v, clockwise on screen) is the negative vis angle (CCW).
-        const Calibration cal = make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128));
+        const Calibration cal =
+            make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128));
         QVERIFY(std::abs(cal.pixelAngleToVisDeg({10, 10}, 30) + 30) < 1e-12);
         QVERIFY(std::abs(cal.pixelAngleToVisDeg({10, 10}, 90) + 90) < 1e-12);
         QVERIFY(std::abs(cal.visAngleToPixelDeg({10, 10}, -45) - 45) < 1e-12);
-        const Calibration upright = make(CalibrationModel::Similarity, similarity(0.25, 0, false, 290, 128));
+        const Calibration upright =
+            make(CalibrationModel::Similarity, similarity(0.25, 0, false, 290, 128));
         QVERIFY(std::abs(upright.pixelAngleToVisDeg({10, 10}, 30) - 30) < 1e-12);
     }
 
     void mmPerPixel_isScaleAtCentre() {
-        const Calibration cal = make(CalibrationModel::Similarity, similarity(0.25, 33, true, 0, 0));
+        const Calibration cal =
+            make(CalibrationModel::Similarity, similarity(0.25, 33, true, 0, 0));
         QVERIFY(std::abs(cal.mmPerPixel() - 0.25) < 1e-12);
         QVERIFY(std::abs(fitted().mmPerPixel() - 0.25) < 1e-4);
     }
@@ -179,6 +224,58 @@ private slots:
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
     }
 
+    void fileOfBefore_loadsUnchanged() {
+        const Calibration cal = Calibration::fromYaml(kFileOfBefore);
+        QCOMPARE(cal.model, CalibrationModel::Similarity);
+        QCOMPARE(cal.image_width, 1280);
+        QCOMPARE(cal.image_height, 1024);
+        QCOMPARE(cal.H_base_px(0, 2), 2.9013350189443759e+02);
+        QCOMPARE(cal.residuals_mm.size(), size_t{22});
+        QVERIFY(cal.roi.isWholeImage());
+        QVERIFY(std::abs(cal.mmPerPixel() - 2.4999512147040767e-01) < 1e-15);
+        // Written again, it is the same file (nothing new is added for a calibration of before).
+        QCOMPARE(QString::fromStdString(cal.toYaml()), QString(kFileOfBefore));
+    }
+
+    void roi_roundTripsThroughYaml() {
+        Calibration in = fitted();
+        in.roi = visguide::RegionOfInterest::parsePolygon("10,12.5,1200,20,1279,1023,0,1000");
+        const std::string yaml = in.toYaml();
+        QVERIFY(yaml.find("roi_polygon:") != std::string::npos);
+        const Calibration out = Calibration::fromYaml(yaml);
+        QVERIFY(out.roi == in.roi);
+        QVERIFY(Calibration::fromYaml(fitted().toYaml()).roi.isWholeImage());
+    }
+
+    void roi_badInFile_isRefusedNamingTheKey_data() {
+        QTest::addColumn<QString>("line");
+        QTest::addColumn<QString>("fragment");
+        QTest::newRow("not a sequence") << "roi_polygon: 5"
+                                        << "key 'roi_polygon' is not a sequence";
+        QTest::newRow("a word") << "roi_polygon: [ 0, 0, 10, x, 5, 5 ]"
+                                << "holds a non-number";
+        QTest::newRow("odd count") << "roi_polygon: [ 0, 0, 10, 0, 5 ]"
+                                   << "not U,V pairs";
+        QTest::newRow("two vertices") << "roi_polygon: [ 0, 0, 10, 0 ]"
+                                      << "at least 3 vertices";
+        QTest::newRow("crossing") << "roi_polygon: [ 0, 0, 10, 10, 10, 0, 0, 10 ]"
+                                  << "cross";
+        QTest::newRow("outside the image") << "roi_polygon: [ 0, 0, 1300, 0, 5, 5 ]"
+                                           << "vertex 2 (1300, 0) is outside the 1280x1024 image";
+    }
+    void roi_badInFile_isRefusedNamingTheKey() {
+        QFETCH(QString, line);
+        QFETCH(QString, fragment);
+        const std::string yaml = std::string(kFileOfBefore) + line.toStdString() + "\n";
+        try {
+            Calibration::fromYaml(yaml);
+            QFAIL("fromYaml succeeded");
+        } catch (const std::runtime_error& e) {
+            QVERIFY2(QString(e.what()).contains(fragment), e.what());
+            QVERIFY2(QString(e.what()).contains("roi_polygon"), e.what());
+        }
+    }
+
     void yaml_isOpenCvFileStorage() {
         const std::string yaml = fitted().toYaml();
         QVERIFY(yaml.rfind("%YAML:1.0", 0) == 0);
@@ -192,19 +289,33 @@ private slots:
         const std::string good = fitted().toYaml();
         auto q = [](const std::string& s) { return QString::fromStdString(s); };
         QTest::newRow("missing file") << QString() << "no such file";
-        QTest::newRow("empty file") << " \n" << "is empty";
-        QTest::newRow("not YAML") << "{{{ this is : not [ yaml" << "is not OpenCV FileStorage YAML";
-        QTest::newRow("YAML scalar") << "%YAML:1.0\n---\n42\n" << "is not OpenCV FileStorage YAML";
-        QTest::newRow("missing H_base_px") << q(replaceLine(good, "H_base_px", "H_other: !!opencv-matrix")) << "missing key 'H_base_px'";
-        QTest::newRow("missing model") << q(replaceLine(good, "model", "modl: similarity")) << "missing key 'model'";
-        QTest::newRow("unknown model") << q(replaceLine(good, "model", "model: projective")) << "unknown calibration model 'projective'";
-        QTest::newRow("missing table_z") << q(replaceLine(good, "table_z", "tablez: 0")) << "missing key 'table_z'";
-        QTest::newRow("table_z not a number") << q(replaceLine(good, "table_z", "table_z: high")) << "key 'table_z' is not a number";
-        QTest::newRow("table_z infinite") << q(replaceLine(good, "table_z", "table_z: .Inf")) << "key 'table_z' is not finite";
-        QTest::newRow("rms NaN") << q(replaceLine(good, "rms_mm", "rms_mm: .NaN")) << "key 'rms_mm' is not finite";
-        QTest::newRow("bad image width") << q(replaceLine(good, "image_width", "image_width: -5")) << "not a positive image size";
-        QTest::newRow("missing residuals") << q(replaceLine(good, "residuals_mm", "resid: [ 0.1,")) << "missing key 'residuals_mm'";
-        QTest::newRow("missing camera name") << q(replaceLine(good, "camera_name", "cam: x")) << "missing key 'camera_name'";
+        QTest::newRow("empty file") << " \n"
+                                    << "is empty";
+        QTest::newRow("not YAML") << "{{{ this is : not [ yaml"
+                                  << "is not OpenCV FileStorage YAML";
+        QTest::newRow("YAML scalar") << "%YAML:1.0\n---\n42\n"
+                                     << "is not OpenCV FileStorage YAML";
+        QTest::newRow("missing H_base_px")
+            << q(replaceLine(good, "H_base_px", "H_other: !!opencv-matrix"))
+            << "missing key 'H_base_px'";
+        QTest::newRow("missing model")
+            << q(replaceLine(good, "model", "modl: similarity")) << "missing key 'model'";
+        QTest::newRow("unknown model") << q(replaceLine(good, "model", "model: projective"))
+                                       << "unknown calibration model 'projective'";
+        QTest::newRow("missing table_z")
+            << q(replaceLine(good, "table_z", "tablez: 0")) << "missing key 'table_z'";
+        QTest::newRow("table_z not a number")
+            << q(replaceLine(good, "table_z", "table_z: high")) << "key 'table_z' is not a number";
+        QTest::newRow("table_z infinite")
+            << q(replaceLine(good, "table_z", "table_z: .Inf")) << "key 'table_z' is not finite";
+        QTest::newRow("rms NaN") << q(replaceLine(good, "rms_mm", "rms_mm: .NaN"))
+                                 << "key 'rms_mm' is not finite";
+        QTest::newRow("bad image width") << q(replaceLine(good, "image_width", "image_width: -5"))
+                                         << "not a positive image size";
+        QTest::newRow("missing residuals") << q(replaceLine(good, "residuals_mm", "resid: [ 0.1,"))
+                                           << "missing key 'residuals_mm'";
+        QTest::newRow("missing camera name")
+            << q(replaceLine(good, "camera_name", "cam: x")) << "missing key 'camera_name'";
     }
     void load_errorsNameFileAndProblem() {
         QFETCH(QString, content);
@@ -225,10 +336,15 @@ private slots:
     void load_matrixErrors_data() {
         QTest::addColumn<QString>("matrix");
         QTest::addColumn<QString>("fragment");
-        QTest::newRow("singular") << "[ 1., 2., 0., 2., 4., 0., 0., 0., 1. ]" << "singular";
-        QTest::newRow("non-finite") << "[ 1., 0., .NaN, 0., 1., 0., 0., 0., 1. ]" << "is not finite";
-        QTest::newRow("projective row in a similarity") << "[ 1., 0., 0., 0., 1., 0., 0.001, 0., 1. ]" << "must end in the row 0 0 1";
-        QTest::newRow("shear in a similarity") << "[ 1., 0.5, 0., 0., 1., 0., 0., 0., 1. ]" << "not a similarity";
+        QTest::newRow("singular") << "[ 1., 2., 0., 2., 4., 0., 0., 0., 1. ]"
+                                  << "singular";
+        QTest::newRow("non-finite") << "[ 1., 0., .NaN, 0., 1., 0., 0., 0., 1. ]"
+                                    << "is not finite";
+        QTest::newRow("projective row in a similarity")
+            << "[ 1., 0., 0., 0., 1., 0., 0.001, 0., 1. ]"
+            << "must end in the row 0 0 1";
+        QTest::newRow("shear in a similarity") << "[ 1., 0.5, 0., 0., 1., 0., 0., 0., 1. ]"
+                                               << "not a similarity";
     }
     void load_matrixErrors() {
         QFETCH(QString, matrix);

@@ -6,3 +6,4 @@ visguide_add_test(SceneFileTest SOURCES SceneFileTest.cpp LIBS visguide::camera 
 visguide_add_test(ImageFileTest SOURCES ImageFileTest.cpp LIBS visguide::camera LABELS camera)
 visguide_add_test(ImageListSourceTest SOURCES ImageListSourceTest.cpp LIBS visguide::camera LABELS camera)
 visguide_add_test(VideoCaptureSourceTest SOURCES VideoCaptureSourceTest.cpp LIBS visguide::camera LABELS camera)
+visguide_add_test(RegionOfInterestTest SOURCES RegionOfInterestTest.cpp LIBS visguide::camera LABELS camera)
