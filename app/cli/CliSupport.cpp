@@ -29,6 +29,36 @@ void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& cal
                          std::to_string(image.rows) + " but the calibration is for " +
                          std::to_string(calib.image_width) + "x" +
                          std::to_string(calib.image_height));
+    try {
+        calib.roi.requireInside(image.cols, image.rows);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("the calibration's ") + e.what());
+    }
+}
+
+RegionOfInterest regionOfInterestOption(const CommandLine& args, const Calibration& calib) {
+    if (args.has("--roi") && args.has("--roi-polygon"))
+        throw UsageError(
+            "options --roi and --roi-polygon both give the region of interest: give one");
+    try {
+        if (args.has("--roi")) return RegionOfInterest::parseRectangle(args.value("--roi"));
+        if (args.has("--roi-polygon"))
+            return RegionOfInterest::parsePolygon(args.value("--roi-polygon"));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("option ") + (args.has("--roi") ? "--roi" : "--roi-polygon") +
+                         ": " + e.what());
+    }
+    return calib.roi;
+}
+
+cv::Mat regionOfInterestMask(const RegionOfInterest& roi, const cv::Mat& image) {
+    if (roi.isWholeImage()) return {};
+    try {
+        roi.requireInside(image.cols, image.rows);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("the region of interest: ") + e.what());
+    }
+    return roi.mask(image.cols, image.rows);
 }
 
 ModelDatabase openDatabase(const std::string& path, OpenMode mode) {

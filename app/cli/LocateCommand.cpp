@@ -10,6 +10,9 @@
 // in its place, as {"image", "frame", "error"} and one line on stderr, and the run goes on; the
 // exit status is then 2.
 //
+// Only the region of interest is looked at: the calibration's (calibrate --roi), or --roi /
+// --roi-polygon for this run; a finger over the outside is out of view.
+//
 // JSON (a public contract: fields are added, never renamed or dropped):
 // {"image", "width", "height", "instances": [{"model", "score", "u", "v", "angle", "x", "y",
 //  "rz", "grips": [{"grip", "clear", "location": {"x","y","z","yaw","pitch","roll"},
@@ -183,16 +186,17 @@ std::unique_ptr<PickPlanner> makePlanner(const CommandLine& args, const Calibrat
 
 // The many-image run: every image reported in turn, failures in their place.
 int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
-               const Calibration& calib, const PickPlanner& planner) {
+               const Calibration& calib, const RegionOfInterest& roi, const PickPlanner& planner) {
     const bool json = args.has("--json");
     int failed = 0;
     for (long frame = 0; source.hasNext() && (max_frames < 0 || frame < max_frames); ++frame) {
-        cv::Mat image;
+        cv::Mat image, roi_mask;
         std::string label;
         try {
             image = source.grab();
             label = source.lastLabel();
             requireImageMatchesCalibration(image, calib);
+            roi_mask = regionOfInterestMask(roi, image);
         } catch (const std::exception& e) {
             if (label.empty()) label = source.lastLabel();
             ++failed;
@@ -207,7 +211,12 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
             if (dynamic_cast<const VideoSourceError*>(&e)) break;  // the stream ended
             continue;
         }
-        const PickPlan plan = planner.plan(image);
+        PickPlan plan;
+        try {
+            plan = planner.plan(image, roi_mask);
+        } catch (const std::invalid_argument& e) {  // a region too small to fit the belt in
+            throw UsageError(label + ": " + e.what());
+        }
         if (json) {
             nlohmann::json doc = planJson(plan, label, image);
             doc["frame"] = frame;
@@ -222,16 +231,27 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
 
 int runLocate(const CommandLine& args) {
     args.allowOnly({"--db", "--calib", "--image", "--json", "--robot", "--tool", "--images",
-                    "--folder", "--video", "--camera", "--frames"});
+                    "--folder", "--video", "--camera", "--frames", "--roi", "--roi-polygon"});
     LocateInput input = openInput(args);
     cv::Mat image;
     if (!input.source) image = readGreyImage(input.single);
     const Calibration calib = readCalibration(args.value("--calib"));
-    if (!input.source) requireImageMatchesCalibration(image, calib);
+    const RegionOfInterest roi = regionOfInterestOption(args, calib);
+    cv::Mat roi_mask;
+    if (!input.source) {
+        requireImageMatchesCalibration(image, calib);
+        roi_mask = regionOfInterestMask(roi, image);
+    }
     const std::unique_ptr<PickPlanner> planner = makePlanner(args, calib);
-    if (input.source) return locateMany(args, *input.source, input.max_frames, calib, *planner);
+    if (input.source)
+        return locateMany(args, *input.source, input.max_frames, calib, roi, *planner);
 
-    const PickPlan plan = planner->plan(image);
+    PickPlan plan;
+    try {
+        plan = planner->plan(image, roi_mask);
+    } catch (const std::invalid_argument& e) {  // a region too small to fit the belt in
+        throw UsageError(e.what());
+    }
     if (args.has("--json"))
         std::cout << planJson(plan, input.single, image).dump(2) << "\n";
     else

@@ -324,6 +324,65 @@ class ChainLocateTest : public QObject {
         QCOMPARE(r.errLines(), 1);
     }
 
+    // A region of interest (issue 10): only the inside is searched, and a finger over the
+    // outside is out of view. Given per run (--roi) or stored with the calibration.
+    void locate_regionOfInterest_looksOnlyInside() {
+        const QString image = dir_.filePath("roi_run01.png");
+        CliRun r;
+        QStringList args{"render", "--scene", samplesCell() + "/run_01.json", "--out", image};
+        VG_OK(r, args);
+        const json whole = locate(image);
+        QVERIFY(whole.is_object());
+        const int cut = 640;  // the left half of the 1280 px wide image
+        int left = 0, right = 0;
+        for (const json& i : whole["instances"]) (i["u"].get<double>() < cut ? left : right)++;
+        QVERIFY2(left > 0 && right > 0, "the scene must have parts on both halves");
+
+        const QStringList common{"locate",  "--json", "--db",    db_,
+                                 "--calib", cal_,     "--image", image};
+        args = common + QStringList{"--roi", QString("0,0,%1,1024").arg(cut)};
+        VG_OK(r, args);
+        const json half = json::parse(r.out.toStdString(), nullptr, false);
+        QVERIFY(half.is_object());
+        QVERIFY(!half["instances"].empty());
+        for (const json& i : half["instances"]) {
+            QVERIFY2(i["u"].get<double>() < cut, i.dump().c_str());
+            for (const json& g : i["grips"]) {
+                bool outside = false;
+                for (const json& f : g["fingers"]) outside |= !f["visible"].get<bool>();
+                if (outside) QVERIFY(!g["clear"].get<bool>());
+            }
+        }
+        // Every part wholly inside is found where the whole-image run found it.
+        for (const json& i : whole["instances"]) {
+            if (i["u"].get<double>() > cut - 120) continue;
+            bool found = false;
+            for (const json& j : half["instances"])
+                found |= std::hypot(j["u"].get<double>() - i["u"].get<double>(),
+                                    j["v"].get<double>() - i["v"].get<double>()) < 0.05;
+            QVERIFY2(found, i.dump().c_str());
+        }
+        // The same polygon stored with the calibration gives the same document.
+        const QString cal_roi = dir_.filePath("cal_roi.yml");
+        args = QStringList{"calibrate", "--pairs", samplesCell() + "/calib_pairs.csv",
+                           "--out",     cal_roi,   "--image-size",
+                           "1280,1024", "--roi",   QString("0,0,%1,1024").arg(cut)};
+        VG_OK(r, args);
+        args = QStringList{"locate", "--json", "--db", db_, "--calib", cal_roi, "--image", image};
+        VG_OK(r, args);
+        json stored = json::parse(r.out.toStdString(), nullptr, false);
+        QCOMPARE(stored["instances"].size(), half["instances"].size());
+        // A region outside the image, or two at once, is refused in one line.
+        args = common + QStringList{"--roi", "1200,0,200,100"};
+        r = vg(args);
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.errLines(), 1);
+        args = common + QStringList{"--roi", "0,0,10,10", "--roi-polygon", "0,0,10,0,10,10"};
+        r = vg(args);
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.errLines(), 1);
+    }
+
     void teachThenLocate_onTheSameImageReturnsHere() {
         // Every taught grip, located on its own teaching image: pick (or the grip's location)
         // is pt.rob, the HERE the operator recorded.
