@@ -1,5 +1,7 @@
 # The engine: one static library per folder, dependencies pointing one way
 # (geometry <- robot, scene <- camera <- calib, vision <- grasp <- store <- cell). No Qt here.
+# limits (InputLimits.h, bounded reading) sits below them all and depends on nothing.
+add_subdirectory(limits)
 add_subdirectory(geometry)
 foreach(module robot scene camera calib vision grasp store picking cell)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

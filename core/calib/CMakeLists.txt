@@ -3,5 +3,5 @@
 visguide_add_core_module(calib
   SOURCES Calibration.cpp CalibrationFit.cpp CalibrationPairsCsv.cpp TargetLocator.cpp
           CalibrationProcedure.cpp
-  DEPENDS visguide::geometry visguide::camera visguide::robot visguide::scene Eigen3::Eigen
+  DEPENDS visguide::geometry visguide::limits visguide::camera visguide::robot visguide::scene Eigen3::Eigen
           opencv_core opencv_imgproc)

@@ -2,4 +2,4 @@ visguide_add_core_module(camera
   SOURCES CameraModel.cpp CoverageRasterizer.cpp RenderSettings.cpp SceneRenderer.cpp
           FileImageSource.cpp SimulatedCamera.cpp CameraRig.cpp SceneFile.cpp
           ImageFile.cpp ImageListSource.cpp VideoCaptureSource.cpp
-  DEPENDS visguide::scene visguide::geometry visguide::vision ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+  DEPENDS visguide::scene visguide::geometry visguide::limits visguide::vision ${OpenCV_LIBS} nlohmann_json::nlohmann_json)

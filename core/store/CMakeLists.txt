@@ -9,4 +9,4 @@ visguide_add_core_module(store
     SqliteTransaction.cpp
     StoreSchema.cpp
     StoreValidation.cpp
-  DEPENDS visguide::geometry SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  DEPENDS visguide::geometry visguide::limits SQLite::SQLite3 nlohmann_json::nlohmann_json)

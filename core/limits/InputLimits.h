@@ -1,0 +1,32 @@
+#pragma once
+// InputLimits: the one place that says how large, how many and how deep anything VisGuide reads
+// from a file may be (issue 12). Every reader checks its input against these before it allocates
+// or recurses on it, so that a hostile or broken file is refused in one line instead of taking
+// the machine's memory, time or stack. The README's "Input limits" section lists them.
+#include <cstddef>
+
+namespace visguide::limits {
+
+// Images: decoded images and the image size a calibration is made for (width x height).
+constexpr double kMaxImageMegapixels = 100;
+constexpr int kMaxImageSide = 100000;  // px, either side
+
+// Text files read whole (model exports, scene and cell files, calibration YAML, pairs CSV).
+constexpr std::size_t kMaxTextFileBytes = 64u << 20;  // 64 MiB
+// JSON arrays/objects and YAML maps/sequences nested deeper than this are refused before they
+// are parsed (the parsers recurse). VisGuide's own files nest 4 deep at most.
+constexpr int kMaxNestingDepth = 64;
+
+// Camera-robot calibration pairs (u,v,x,y lines).
+constexpr std::size_t kMaxCalibrationPairs = 100000;
+
+// Recognition models (ShapeModel). Train makes at most 6 levels of at most 1200 points each,
+// at most 400 interior and 200 hole samples, and a radius the image bounds.
+constexpr double kMinModelRadiusPx = 2;     // a part of 1 px radius has no edge to match
+constexpr double kMaxModelRadiusPx = 8192;  // half the diagonal of a 100 MP image, rounded up
+constexpr int kMaxModelLevels = 8;
+constexpr std::size_t kMaxModelPointsPerLevel = 20000;
+constexpr std::size_t kMaxModelSamples = 20000;  // interior and hole samples, each
+constexpr int kMaxSymmetryOrder = 64;
+
+}  // namespace visguide::limits

@@ -1,0 +1,129 @@
+#include "limits/TextInput.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+namespace visguide {
+
+std::string readTextFileBounded(const std::string& path, const std::string& what,
+                                std::size_t max_bytes) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw InputLimitError(what + ": " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw InputLimitError(what + ": is a directory");
+    const auto too_long = [&] {
+        return InputLimitError(what + ": is larger than the limit of " +
+                               std::to_string(max_bytes >> 20) + " MiB for a text file");
+    };
+    if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > max_bytes)
+        throw too_long();
+    std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!f) throw InputLimitError(what + ": cannot be opened: " + std::strerror(errno));
+    std::string text;
+    char buffer[1 << 16];
+    while (true) {
+        const std::size_t n = std::fread(buffer, 1, sizeof buffer, f.get());
+        if (n == 0) break;
+        if (text.size() + n > max_bytes) throw too_long();
+        text.append(buffer, n);
+    }
+    if (std::ferror(f.get())) throw InputLimitError(what + ": cannot be read");
+    return text;
+}
+
+int jsonNestingDepth(const std::string& text) {
+    int depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+int yamlNestingDepth(const std::string& text) {
+    // Block nesting: the indentation columns of the open levels (a deeper level is indented
+    // further than its parent, and every leading "- " opens a sequence one column further);
+    // flow nesting: brackets outside quotes and comments.
+    std::vector<std::size_t> open_columns;
+    int flow = 0, deepest = 0;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const std::size_t line_start = i;
+        while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+        const bool blank = i >= text.size() || text[i] == '\n' || text[i] == '\r' || text[i] == '#';
+        if (flow == 0 && !blank) {
+            auto open = [&](std::size_t column) {
+                while (!open_columns.empty() && open_columns.back() > column)
+                    open_columns.pop_back();
+                if (open_columns.empty() || open_columns.back() < column)
+                    open_columns.push_back(column);
+            };
+            open(i - line_start);
+            while (i + 1 < text.size() && text[i] == '-' &&
+                   (text[i + 1] == ' ' || text[i + 1] == '\t')) {
+                i += 2;
+                while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+                open_columns.push_back(i - line_start);
+            }
+        }
+        deepest = std::max(deepest, flow + static_cast<int>(open_columns.size()));
+        char quote = 0;
+        for (; i < text.size() && text[i] != '\n'; ++i) {
+            const char c = text[i];
+            if (quote) {
+                if (quote == '"' && c == '\\')
+                    ++i;
+                else if (c == quote)
+                    quote = 0;
+            } else if (c == '"' || c == '\'') {
+                quote = c;
+            } else if (c == '#') {
+                while (i < text.size() && text[i] != '\n') ++i;
+                break;
+            } else if (c == '[' || c == '{') {
+                deepest = std::max(deepest, ++flow + static_cast<int>(open_columns.size()));
+            } else if ((c == ']' || c == '}') && flow > 0) {
+                --flow;
+            }
+        }
+        ++i;  // the newline
+    }
+    return deepest;
+}
+
+namespace {
+
+void requireDepth(int depth, int max_depth, const std::string& what) {
+    if (depth > max_depth)
+        throw InputLimitError(what + ": nests " + std::to_string(depth) +
+                              " levels deep, more than the limit of " + std::to_string(max_depth));
+}
+
+}  // namespace
+
+void requireJsonNesting(const std::string& text, const std::string& what, int max_depth) {
+    requireDepth(jsonNestingDepth(text), max_depth, what);
+}
+
+void requireYamlNesting(const std::string& text, const std::string& what, int max_depth) {
+    requireDepth(yamlNestingDepth(text), max_depth, what);
+}
+
+}  // namespace visguide
