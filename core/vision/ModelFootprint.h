@@ -9,7 +9,7 @@
 namespace visguide {
 
 class ModelFootprint {
-public:
+  public:
     ModelFootprint() = default;
     explicit ModelFootprint(const ShapeModel& model);
 
@@ -25,7 +25,9 @@ public:
     // nearest material is out of view or covered still has its origin inside the search region.
     double originToMaterial() const { return origin_to_material_; }
 
-private:
+  private:
+    int cell(double c) const;  // the grid index of a model coordinate, -1 outside the grid
+
     cv::Mat cells_;  // origin at cell (half_, half_)
     cv::Mat deep_;   // cells_ with its holes filled, eroded by 2 cells
     cv::Mat holes_;  // the holes' inner parts

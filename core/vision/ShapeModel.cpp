@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "limits/InputLimits.h"
+#include "limits/TextInput.h"
 #include "vision/BlobAnalyzer.h"
 #include "vision/EdgeExtractor.h"
 
@@ -20,6 +22,12 @@ constexpr int kMaxPointsPerLevel = 1200;
 // A hole of the part is at least this big; smaller "holes" in a blob are glare or print.
 constexpr double kMinHoleAreaPx = 30;
 constexpr double kMinHoleFraction = 0.004;
+
+std::string num(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
 
 template <typename T>
 std::vector<T> thin(const std::vector<T>& v, size_t max_n) {
@@ -264,6 +272,10 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
         cv::findNonZero(own, nz);
         for (const auto& p : nz) radius = std::max(radius, std::hypot(p.x - C.x, p.y - C.y) + 1.0);
     }
+    if (radius > limits::kMaxModelRadiusPx)
+        throw std::runtime_error("ShapeModel::train(\"" + name + "\"): the part's radius " +
+                                 num(radius) + " px is over the limit of " +
+                                 num(limits::kMaxModelRadiusPx) + " px");
     m.radius_ = radius;
     int nLevels = 1;
     while (nLevels < 6 && radius / (1 << nLevels) >= 10.0) ++nLevels;
@@ -371,71 +383,152 @@ std::string ShapeModel::toJson() const {
     return j.dump();
 }
 
+namespace {
+
+[[noreturn]] void badModel(const std::string& what) {
+    throw std::runtime_error("ShapeModel::fromJson: " + what);
+}
+
+// A flat array of numbers, each finite and within +-limit (so that it is a float as well).
+std::vector<float> finiteFloats(const nlohmann::json& a, const std::string& what, double limit,
+                                std::size_t max_count) {
+    if (!a.is_array()) badModel(what + " is not an array (found " + a.type_name() + ")");
+    if (a.size() > max_count)
+        badModel(what + " has " + std::to_string(a.size()) + " numbers, more than the limit of " +
+                 std::to_string(max_count));
+    std::vector<float> out;
+    out.reserve(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (!a[i].is_number())
+            badModel(what + "[" + std::to_string(i) + "] is not a number (found " +
+                     a[i].type_name() + ")");
+        const double v = a[i].get<double>();
+        if (!std::isfinite(v) || std::abs(v) > limit)
+            badModel(what + "[" + std::to_string(i) + "] = " + num(v) +
+                     " is not a finite number within +-" + num(limit));
+        out.push_back(static_cast<float>(v));
+    }
+    return out;
+}
+
+double finiteIn(const nlohmann::json& v, const char* key, double lo, double hi) {
+    if (!v.is_number())
+        badModel(std::string("\"") + key + "\" is not a number (found " + v.type_name() + ")");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi)
+        badModel(std::string("\"") + key + "\" = " + num(x) + " is out of range [" + num(lo) +
+                 ", " + num(hi) + "]");
+    return x;
+}
+
+}  // namespace
+
 ShapeModel ShapeModel::fromJson(const std::string& text) {
+    // The parser and the json destructor recurse: a deeply nested text is refused unparsed.
+    const int depth = jsonNestingDepth(text);
+    if (depth > limits::kMaxNestingDepth)
+        badModel("the JSON nests " + std::to_string(depth) +
+                 " levels deep, more than the limit of " +
+                 std::to_string(limits::kMaxNestingDepth));
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(std::string("ShapeModel::fromJson: not valid JSON (") + e.what() +
-                                 ")");
+    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
+        badModel(std::string("not valid JSON (") + e.what() + ")");
     }
+    if (!j.is_object()) badModel(std::string("not a JSON object (found ") + j.type_name() + ")");
     auto need = [&](const char* key) -> const nlohmann::json& {
-        if (!j.is_object() || !j.contains(key))
-            throw std::runtime_error(std::string("ShapeModel::fromJson: missing field \"") + key +
-                                     "\"");
+        if (!j.contains(key)) badModel(std::string("missing field \"") + key + "\"");
         return j.at(key);
     };
+    auto needString = [&](const char* key) {
+        const nlohmann::json& v = need(key);
+        if (!v.is_string())
+            badModel(std::string("\"") + key + "\" is not a string (found " + v.type_name() + ")");
+        return v.get<std::string>();
+    };
+    auto needInt = [&](const char* key, int lo, int hi) {
+        const nlohmann::json& v = need(key);
+        if (!v.is_number_integer())
+            badModel(std::string("\"") + key + "\" is not an integer (found " + v.type_name() +
+                     ")");
+        const long long x = v.get<long long>();
+        if (x < lo || x > hi)
+            badModel(std::string("\"") + key + "\" = " + std::to_string(x) + " is out of range " +
+                     std::to_string(lo) + ".." + std::to_string(hi));
+        return static_cast<int>(x);
+    };
+    namespace L = limits;
     ShapeModel m;
-    try {
-        if (need("format").get<std::string>() != "visguide.shape_model")
-            throw std::runtime_error("ShapeModel::fromJson: \"format\" is \"" +
-                                     j.at("format").get<std::string>() +
-                                     "\", expected \"visguide.shape_model\"");
-        m.name_ = need("name").get<std::string>();
-        m.symmetry_order_ = need("symmetry_order").get<int>();
-        m.radius_ = need("radius_px").get<double>();
-        m.area_ = need("area_px").get<double>();
-        m.polarity_ = need("polarity").get<int>();
-        m.edge_contrast_ = need("edge_contrast").get<double>();
-        // Optional: models written before it was stored refine as they did then.
-        m.part_contrast_ = j.value("part_contrast", 0.0);
-        const auto o = need("trained_origin").get<std::vector<double>>();
-        if (o.size() != 2)
-            throw std::runtime_error("ShapeModel::fromJson: \"trained_origin\" has " +
-                                     std::to_string(o.size()) + " numbers, expected 2");
-        m.trained_uv_C_ = {o[0], o[1]};
-        m.trained_angle_deg_ = need("trained_angle_deg").get<double>();
-        for (const auto& l : need("levels")) {
-            const auto flat = l.get<std::vector<float>>();
-            if (flat.size() % 4 != 0 || flat.size() < 32)
-                throw std::runtime_error("ShapeModel::fromJson: a level has " +
-                                         std::to_string(flat.size()) +
-                                         " numbers, expected a multiple of 4 and at least 32");
-            ShapeModelLevel level;
-            for (size_t i = 0; i < flat.size(); i += 4)
-                level.points.push_back({flat[i], flat[i + 1], flat[i + 2], flat[i + 3]});
-            m.levels_.push_back(std::move(level));
+    const std::string format = needString("format");
+    if (format != "visguide.shape_model")
+        badModel("\"format\" is \"" + format + "\", expected \"visguide.shape_model\"");
+    m.name_ = needString("name");
+    if (m.name_.empty() || m.name_.size() > 64) badModel("\"name\" must be 1 to 64 characters");
+    for (const unsigned char c : m.name_)
+        if (c < 0x20 || c == 0x7f) badModel("\"name\" holds a control character");
+    m.symmetry_order_ = needInt("symmetry_order", 0, L::kMaxSymmetryOrder);
+    m.radius_ =
+        finiteIn(need("radius_px"), "radius_px", L::kMinModelRadiusPx, L::kMaxModelRadiusPx);
+    const double r = m.radius_;
+    // The part lies within its radius: at most the disc's area (1% for rounding).
+    m.area_ = finiteIn(need("area_px"), "area_px", 1, 1.01 * CV_PI * r * r + 1);
+    m.polarity_ = needInt("polarity", -1, 1);
+    if (m.polarity_ == 0) badModel("\"polarity\" must be 1 or -1");
+    m.edge_contrast_ = finiteIn(need("edge_contrast"), "edge_contrast", 0, 65535);
+    // Optional: models written before it was stored refine as they did then.
+    if (j.contains("part_contrast"))
+        m.part_contrast_ = finiteIn(j.at("part_contrast"), "part_contrast", 0, 1e3);
+    const std::vector<float> o =
+        finiteFloats(need("trained_origin"), "\"trained_origin\"", L::kMaxImageSide, 2);
+    if (o.size() != 2)
+        badModel("\"trained_origin\" has " + std::to_string(o.size()) + " numbers, expected 2");
+    m.trained_uv_C_ = {o[0], o[1]};
+    m.trained_angle_deg_ = finiteIn(need("trained_angle_deg"), "trained_angle_deg", -360, 360);
+
+    const nlohmann::json& levels = need("levels");
+    if (!levels.is_array())
+        badModel(std::string("\"levels\" is not an array (found ") + levels.type_name() + ")");
+    if (levels.empty()) badModel("no pyramid levels");
+    if (levels.size() > static_cast<std::size_t>(L::kMaxModelLevels))
+        badModel("\"levels\" has " + std::to_string(levels.size()) +
+                 " pyramid levels, more than the limit of " + std::to_string(L::kMaxModelLevels));
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+        const std::string what = "\"levels\"[" + std::to_string(l) + "]";
+        const auto flat = finiteFloats(levels[l], what, 2 * r + 16, 4 * L::kMaxModelPointsPerLevel);
+        if (flat.size() % 4 != 0 || flat.size() < 32)
+            badModel(what + " has " + std::to_string(flat.size()) +
+                     " numbers, expected a multiple of 4 and at least 32");
+        // A coarse level's points are averaged over 2^l pixels and may stand out that far.
+        const double reach = r + 2.0 * (1 << l) + 1;
+        ShapeModelLevel level;
+        for (size_t i = 0; i < flat.size(); i += 4) {
+            const ModelPoint p{flat[i], flat[i + 1], flat[i + 2], flat[i + 3]};
+            if (std::hypot(p.x, p.y) > reach)
+                badModel(what + " point " + std::to_string(i / 4) + " (" + num(p.x) + ", " +
+                         num(p.y) + ") lies outside the model radius " + num(r));
+            if (std::abs(std::hypot(p.nx, p.ny) - 1) > 1e-3)
+                badModel(what + " point " + std::to_string(i / 4) +
+                         ": its gradient direction is not a unit vector");
+            level.points.push_back(p);
         }
-        for (const char* key : {"interior", "holes"}) {
-            const auto flat = need(key).get<std::vector<float>>();
-            if (flat.size() % 2 != 0)
-                throw std::runtime_error(std::string("ShapeModel::fromJson: \"") + key +
-                                         "\" has an odd count of numbers");
-            auto& dst = std::string(key) == "interior" ? m.interior_ : m.holes_;
-            for (size_t i = 0; i < flat.size(); i += 2) dst.emplace_back(flat[i], flat[i + 1]);
-        }
-    } catch (const nlohmann::json::exception& e) {
-        throw std::runtime_error(std::string("ShapeModel::fromJson: a field has the wrong type (") +
-                                 e.what() + ")");
+        m.levels_.push_back(std::move(level));
     }
-    if (m.name_.empty()) throw std::runtime_error("ShapeModel::fromJson: empty \"name\"");
-    if (m.levels_.empty()) throw std::runtime_error("ShapeModel::fromJson: no pyramid levels");
-    if (m.symmetry_order_ < 0 || m.symmetry_order_ > 64)
-        throw std::runtime_error("ShapeModel::fromJson: symmetry_order " +
-                                 std::to_string(m.symmetry_order_) + " out of range 0..64");
-    if (!(m.radius_ > 0))
-        throw std::runtime_error("ShapeModel::fromJson: radius_px must be positive");
+    for (const char* key : {"interior", "holes"}) {
+        const std::string what = std::string("\"") + key + "\"";
+        const auto flat = finiteFloats(need(key), what, 2 * r + 16, 2 * L::kMaxModelSamples);
+        if (flat.size() % 2 != 0) badModel(what + " has an odd count of numbers");
+        auto& dst = std::string(key) == "interior" ? m.interior_ : m.holes_;
+        for (size_t i = 0; i < flat.size(); i += 2) {
+            if (std::hypot(flat[i], flat[i + 1]) > r + 1)
+                badModel(what + " sample " + std::to_string(i / 2) + " (" + num(flat[i]) + ", " +
+                         num(flat[i + 1]) + ") lies outside the model radius " + num(r));
+            dst.emplace_back(flat[i], flat[i + 1]);
+        }
+    }
     return m;
 }
+
+void ShapeModel::rename(const std::string& name) { name_ = name; }
 
 }  // namespace visguide

@@ -52,8 +52,12 @@ class ShapeModel {
                             const TrainingSelection& selection = {});
 
     std::string toJson() const;
-    // Throws std::runtime_error naming what is wrong (not JSON, missing or bad field).
+    // Throws std::runtime_error naming what is wrong (not JSON, missing or bad field, a value
+    // out of its range, a point outside the model's radius, over a limit of InputLimits.h):
+    // every model it returns is safe to search with.
     static ShapeModel fromJson(const std::string& text);
+    // The class it is stored under names it (renaming a class renames its model).
+    void rename(const std::string& name);
 
     const std::string& name() const { return name_; }
     int symmetryOrder() const { return symmetry_order_; }  // 1 = none, n >= 2, 0 = round
