@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "limits/TextInput.h"
 #include "store/AtomicFile.h"
 #include "store/GripJson.h"
 #include "store/StoreValidation.h"
@@ -92,23 +93,41 @@ void ClassExchange::exportClass(const ModelDatabase& db, const std::string& clas
     writeFileAtomically(path, toJson(*record).dump(2) + "\n");
 }
 
-std::string ClassExchange::importClass(ModelDatabase& db, const std::string& path,
-                                       ImportPolicy policy,
-                                       const std::optional<std::string>& newName) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw StoreError("cannot open '" + path + "': " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
+PartClassRecord ClassExchange::readClassFile(const std::string& path,
+                                             const ModelCheck& checkModel) {
+    const std::string source = "'" + path + "'";
+    std::string text;
+    try {
+        text = readTextFileBounded(path, "cannot read " + source);
+        requireJsonNesting(text, source);
+    } catch (const InputLimitError& e) {
+        throw StoreError(e.what());
+    }
     json doc;
     try {
-        doc = json::parse(text.str());
+        doc = json::parse(text);
     } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-        throw StoreError("'" + path + "' is not valid JSON: " + e.what());
+        throw StoreError(source + " is not valid JSON: " + e.what());
     }
-    PartClassRecord record = fromJson(doc, "'" + path + "'");
+    PartClassRecord record = fromJson(doc, source);
+    if (checkModel) {
+        try {
+            checkModel(record.model_json);
+        } catch (const std::exception& e) {
+            throw StoreError(source + ": \"model\" is not a usable recognition model: " + e.what());
+        }
+    }
+    return record;
+}
+
+std::string ClassExchange::importClass(ModelDatabase& db, const std::string& path,
+                                       ImportPolicy policy,
+                                       const std::optional<std::string>& newName,
+                                       const ModelCheck& checkModel) {
+    PartClassRecord record = readClassFile(path, checkModel);
     if (newName) {
         validateName(*newName, "new class name");
-        record.name = *newName;
+        record.name = *newName;  // writeClass names the model after it too
     }
     db.writeClass(record, policy == ImportPolicy::Replace ? IfExists::Replace : IfExists::Fail);
     return record.name;

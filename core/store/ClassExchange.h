@@ -3,6 +3,7 @@
 // cells:
 //   {"format": "visguide-class", "version": 1, "name": ..., "notes": ..., "model": <the
 //    recognition model as JSON, or a string when it is not JSON>, "grips": [gripToJson...]}
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -24,10 +25,20 @@ class ClassExchange {
     // Writes the file atomically (the old file, if any, stays whole until the new one is).
     static void exportClass(const ModelDatabase& db, const std::string& className,
                             const std::string& path);
-    // Reads and validates the whole file before writing anything, then writes the class and its
-    // grips in one transaction. Returns the name the class was stored under.
+    // Checks the recognition model's text, throwing (any std::exception) to refuse it: the
+    // vision module's ShapeModel::fromJson, passed in by the caller so that the store does not
+    // depend on the vision module.
+    using ModelCheck = std::function<void(const std::string& model_json)>;
+
+    // Reads (within limits/InputLimits.h: size, nesting) and validates the whole file, the
+    // model through `checkModel` when given; writes nothing. Throws StoreError.
+    static PartClassRecord readClassFile(const std::string& path,
+                                         const ModelCheck& checkModel = {});
+    // readClassFile, then the class and its grips in one transaction, under `newName` when
+    // given (its model renamed too). Returns the name the class was stored under.
     static std::string importClass(ModelDatabase& db, const std::string& path, ImportPolicy policy,
-                                   const std::optional<std::string>& newName = std::nullopt);
+                                   const std::optional<std::string>& newName = std::nullopt,
+                                   const ModelCheck& checkModel = {});
 };
 
 }  // namespace visguide

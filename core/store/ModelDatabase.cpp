@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "limits/TextInput.h"
 #include "store/GripJson.h"
 #include "store/SqliteConnection.h"
 #include "store/SqliteTransaction.h"
@@ -52,6 +53,20 @@ void checkSqliteHeader(const std::string& path, long long size) {
                          std::to_string(pages) + " pages of " + std::to_string(pageSize) +
                          " bytes (" + std::to_string(pages * pageSize) + " bytes), the file has " +
                          std::to_string(size) + " bytes");
+}
+
+// The recognition model names itself ({"name": ...}: the finder reports instances under it and
+// the planner finds their grips by it), so the class's name is written into it whenever a class
+// is stored or renamed: a class renamed, or imported under another name, must not keep finding
+// its parts under the old one (issue 12). A model that is not such an object is left as it is.
+std::string withModelName(const std::string& model_json, const std::string& name) {
+    if (jsonNestingDepth(model_json) > limits::kMaxNestingDepth) return model_json;
+    nlohmann::json model = nlohmann::json::parse(model_json, nullptr, false);
+    if (!model.is_object()) return model_json;
+    const auto it = model.find("name");
+    if (it == model.end() || !it->is_string() || it->get<std::string>() == name) return model_json;
+    *it = name;
+    return model.dump();
 }
 
 std::string classWhere(const std::string& className, std::size_t number) {
@@ -193,20 +208,37 @@ std::vector<Grip> ModelDatabase::loadGrips(long long id, const std::string& clas
         if (number != grips.size() + 1)
             throw StoreError(where + ": grip numbers are not consecutive (expected " +
                              std::to_string(grips.size() + 1) + ")");
+        // A REAL column holds whatever was written to it: text that is not a number stays text
+        // (and would read as 0), NULL reads as 0. Every value is checked as an import is.
+        static const char* const kColumns[] = {"position",   "x_off",   "y_off",
+                                               "rz_off",     "z_off",   "teach_model_angle_deg",
+                                               "opening_mm", "fingers", "safety_margin_mm",
+                                               "viewing",    "rob_x",   "rob_y",
+                                               "rob_z",      "rob_yaw", "rob_pitch",
+                                               "rob_roll"};
+        const auto real = [&](int column) {
+            if (!s.columnIsNumber(column))
+                throw StoreError(where + ": " + kColumns[column] + " is stored as " +
+                                 (s.columnIsNull(column) ? "NULL" : "text") + ", not a number");
+            return s.columnDouble(column);
+        };
         Grip g;
-        g.gs.x_off = s.columnDouble(1);
-        g.gs.y_off = s.columnDouble(2);
-        g.gs.rz_off = s.columnDouble(3);
-        g.gs.z_off = s.columnDouble(4);
-        g.gs.teach_model_angle_deg = s.columnDouble(5);
-        g.opening_mm = s.columnDouble(6);
-        nlohmann::json fingers = nlohmann::json::parse(s.columnText(7), nullptr, false);
+        g.gs.x_off = real(1);
+        g.gs.y_off = real(2);
+        g.gs.rz_off = real(3);
+        g.gs.z_off = real(4);
+        g.gs.teach_model_angle_deg = real(5);
+        g.opening_mm = real(6);
+        const std::string fingers_text = s.columnText(7);
+        if (jsonNestingDepth(fingers_text) > 2)
+            throw StoreError(where + ": fingers is not a list of finger sizes");
+        nlohmann::json fingers = nlohmann::json::parse(fingers_text, nullptr, false);
         g.fingers = fingersFromJson(fingers, where + " fingers");
-        g.safety_margin_mm = s.columnDouble(8);
+        g.safety_margin_mm = real(8);
         g.viewing = viewingFromName(s.columnText(9), where + " viewing");
-        g.pt_rob = Location::trans(s.columnDouble(10), s.columnDouble(11), s.columnDouble(12),
-                                   s.columnDouble(13), s.columnDouble(14), s.columnDouble(15));
+        g.pt_rob = Location::trans(real(10), real(11), real(12), real(13), real(14), real(15));
         g.note = s.columnText(16);
+        validateGrip(g, where);
         grips.push_back(std::move(g));
     }
     return grips;
@@ -220,7 +252,7 @@ void ModelDatabase::writeClassInTransaction(const PartClassRecord& r, bool repla
                  " ON CONFLICT (name) DO UPDATE SET model_json = excluded.model_json,"
                  " notes = excluded.notes, updated_at = excluded.updated_at")
         .bind(1, r.name)
-        .bind(2, r.model_json)
+        .bind(2, withModelName(r.model_json, r.name))
         .bind(3, r.notes)
         .run();
     step("classes.upsert");
@@ -326,9 +358,17 @@ void ModelDatabase::renameClass(const std::string& from, const std::string& to) 
     if (findClassId(to))
         throw StoreError("cannot rename class '" + from + "' to '" + to + "': database '" + path_ +
                          "' already has a class '" + to + "'");
-    db_->prepare(std::string("UPDATE classes SET name = ?, updated_at = ") + kNow + " WHERE id = ?")
+    std::string model_json;
+    {
+        SqliteStatement s = db_->prepare("SELECT model_json FROM classes WHERE id = ?");
+        s.bind(1, id);
+        if (s.step()) model_json = s.columnText(0);
+    }
+    db_->prepare(std::string("UPDATE classes SET name = ?, model_json = ?, updated_at = ") + kNow +
+                 " WHERE id = ?")
         .bind(1, to)
-        .bind(2, id)
+        .bind(2, withModelName(model_json, to))
+        .bind(3, id)
         .run();
     step("classes.rename");
     tx.commit();

@@ -8,6 +8,14 @@
 
 namespace visguide {
 
+void throwIfBusy(int rc, const std::string& path, const std::string& what) {
+    const int primary = rc & 0xff;
+    if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED)
+        throw StoreBusyError("database '" + path +
+                             "' is locked (busy): another process is using it; " + what +
+                             " waited 5 s, try again when it is done");
+}
+
 SqliteConnection::SqliteConnection(const std::string& path, int flags) : path_(path) {
     const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
     if (rc != SQLITE_OK) {
@@ -39,6 +47,7 @@ void SqliteConnection::exec(const std::string& sql) {
     if (rc != SQLITE_OK) {
         const std::string msg = err ? err : sqlite3_errstr(rc);
         sqlite3_free(err);
+        throwIfBusy(sqlite3_extended_errcode(db_), path_, "'" + sql + "'");
         throw StoreError("database '" + path_ + "': '" + sql + "' failed: " + msg);
     }
 }

@@ -16,6 +16,7 @@ SqliteStatement::SqliteStatement(sqlite3* db, const std::string& sql, const std:
         const std::string msg = sqlite3_errmsg(db_);
         sqlite3_finalize(stmt_);
         stmt_ = nullptr;
+        throwIfBusy(rc, dbPath_, "reading its schema");
         throw StoreError("database '" + dbPath_ + "': cannot prepare '" + sql_ + "': " + msg);
     }
 }
@@ -69,6 +70,7 @@ bool SqliteStatement::step() {
     // The statement must be reset before the connection can roll back cleanly.
     const std::string msg = sqlite3_errmsg(db_);
     sqlite3_reset(stmt_);
+    throwIfBusy(rc, dbPath_, "'" + sql_ + "'");
     throw StoreError("database '" + dbPath_ + "': '" + sql_ + "' failed: " + msg);
 }
 
@@ -96,6 +98,11 @@ std::string SqliteStatement::columnText(int column) const {
     const int bytes = sqlite3_column_bytes(stmt_, column);
     return text ? std::string(reinterpret_cast<const char*>(text), static_cast<size_t>(bytes))
                 : std::string();
+}
+
+bool SqliteStatement::columnIsNumber(int column) const {
+    const int type = sqlite3_column_type(stmt_, column);
+    return type == SQLITE_INTEGER || type == SQLITE_FLOAT;
 }
 
 bool SqliteStatement::columnIsNull(int column) const {

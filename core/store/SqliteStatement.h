@@ -35,6 +35,9 @@ class SqliteStatement {
     long long columnInt(int column) const;
     std::string columnText(int column) const;
     bool columnIsNull(int column) const;
+    // True for an INTEGER or REAL value (a REAL column may still hold text: SQLite keeps text
+    // that does not look like a number as text, and columnDouble() would read it as 0).
+    bool columnIsNumber(int column) const;
 
   private:
     void check(int rc, const char* what) const;

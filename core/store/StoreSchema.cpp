@@ -114,6 +114,8 @@ int StoreSchema::check(SqliteConnection& db) {
     long long tables = 0;
     try {
         tables = db.queryInt("SELECT count(*) FROM sqlite_master");
+    } catch (const StoreBusyError&) {
+        throw;  // locked by another process: nothing is wrong with the file
     } catch (const StoreError& e) {
         throw StoreError("'" + path + "' is a damaged SQLite database (" + e.what() + ")");
     }
@@ -133,6 +135,8 @@ int StoreSchema::check(SqliteConnection& db) {
     try {
         SqliteStatement s = db.prepare("PRAGMA quick_check(5)");
         while (s.step()) check += (check.empty() ? "" : "; ") + s.columnText(0);
+    } catch (const StoreBusyError&) {
+        throw;
     } catch (const StoreError& e) {
         check = e.what();
     }

@@ -49,7 +49,12 @@ void validateGrip(const Grip& grip, const std::string& where) {
     requireFinite(grip.gs.teach_model_angle_deg, where, "teach_model_angle_deg");
     requireAtLeast(grip.opening_mm, 0, where, "opening_mm");
     requireAtLeast(grip.safety_margin_mm, 0, where, "safety_margin_mm");
-    if (grip.fingers.empty()) throw StoreError(where + ": has no fingers (at least 1 needed)");
+    // Only 2-finger parallel grippers: the fingerprint, the servo and the run read two fingers.
+    if (grip.fingers.empty())
+        throw StoreError(where + ": has no fingers (a parallel gripper has 2)");
+    if (grip.fingers.size() != 2)
+        throw StoreError(where + ": has " + std::to_string(grip.fingers.size()) +
+                         " fingers (a parallel gripper has 2)");
     for (std::size_t i = 0; i < grip.fingers.size(); ++i) {
         const std::string f = where + " finger " + std::to_string(i + 1);
         const FingerShape& s = grip.fingers[i];

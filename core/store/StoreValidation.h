@@ -13,8 +13,8 @@ constexpr std::size_t kMaxNameLength = 64;
 // Throws StoreError naming the offending character and its position.
 void validateName(const std::string& name, const std::string& what);
 
-// Finite numbers everywhere, opening and safety margin >= 0, at least one finger and every
-// finger > 0 mm in both directions. `where` prefixes the message, e.g. "class 'TE' grip 2".
+// Finite numbers everywhere, opening and safety margin >= 0, exactly two fingers (a parallel
+// gripper) each > 0 mm in both directions. `where` prefixes the message, e.g. "class 'TE' grip 2".
 void validateGrip(const Grip& grip, const std::string& where);
 
 }  // namespace visguide

@@ -22,7 +22,6 @@ inline visguide::Grip makeGrip(int i) {
     g.gs.teach_model_angle_deg = 33.3 - i;
     g.opening_mm = 20.5 + i;
     g.fingers = {{4.0 + 0.1 * i, 9.0}, {4.5, 9.5 + 0.01 * i}};
-    if (i % 3 == 2) g.fingers.push_back({3.0, 3.0});
     g.safety_margin_mm = i % 2 ? 2.5 : 0.0;
     g.viewing = i % 2 ? visguide::FingerViewing::OutsideIsClear
                       : visguide::FingerViewing::OutsideIsNotClear;
