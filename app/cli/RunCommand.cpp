@@ -71,8 +71,8 @@ nlohmann::json toJson(const RunReport& r) {
 }
 
 int runRun(const CommandLine& args) {
-    args.allowOnly({"--parts", "--seed", "--belt-speed", "--touching", "--no-clear-grip",
-                    "--servo", "--calib-error", "--json", "--rate", "--db"});
+    args.allowOnly({"--parts", "--seed", "--belt-speed", "--touching", "--no-clear-grip", "--servo",
+                    "--calib-error", "--json", "--rate", "--db"});
     PickingCellConfig cfg;
     cfg.parts = integerFlag(args, "--parts", 100, 1, 1000000);
     cfg.seed = static_cast<unsigned>(integerFlag(args, "--seed", 1, 0, 4294967295.0));
@@ -82,9 +82,12 @@ int runRun(const CommandLine& args) {
     cfg.calib_error_mm = args.numberOr("--calib-error", 0, 0, 50);
     cfg.rate_per_min = args.numberOr("--rate", 50, 1, 300);
     const std::string servo = args.valueOr("--servo", "eol");
-    if (servo == "eol") cfg.servo = ServoStructure::EndpointOpenLoop;
-    else if (servo == "ecl") cfg.servo = ServoStructure::EndpointClosedLoop;
-    else throw UsageError("--servo must be eol or ecl, got '" + servo + "'");
+    if (servo == "eol")
+        cfg.servo = ServoStructure::EndpointOpenLoop;
+    else if (servo == "ecl")
+        cfg.servo = ServoStructure::EndpointClosedLoop;
+    else
+        throw UsageError("--servo must be eol or ecl, got '" + servo + "'");
     const bool json = args.has("--json");
     if (isatty(STDERR_FILENO)) cfg.progress = printProgress;
 
@@ -94,10 +97,14 @@ int runRun(const CommandLine& args) {
         std::vector<ClassSpec> specs;
         try {
             const ModelDatabase db = ModelDatabase::open(path, OpenMode::ReadOnly);
-            for (const PartClassRecord& rec : db.loadAll())
-                specs.push_back({rec.name, ShapeModel::fromJson(rec.model_json), rec.grips});
+            for (const PartClassRecord& rec : db.loadAll()) {
+                ShapeModel model = ShapeModel::fromJson(rec.model_json);
+                model.rename(rec.name);  // instances find their class's grips by this name
+                specs.push_back({rec.name, model, rec.grips});
+            }
             if (specs.empty()) throw std::invalid_argument("it holds no part classes");
-            cell = SampleCell::fromClasses(specs, "classes and grips from the model database " + path);
+            cell =
+                SampleCell::fromClasses(specs, "classes and grips from the model database " + path);
         } catch (const std::exception& e) {
             throw UsageError("--db " + path + ": " + e.what());
         }
@@ -110,8 +117,8 @@ int runRun(const CommandLine& args) {
         std::cout << toJson(r).dump(2) << "\n";
         return 0;
     }
-    std::cout << std::fixed << std::setprecision(2)
-              << "models:                 " << r.provenance << "\n"
+    std::cout << std::fixed << std::setprecision(2) << "models:                 " << r.provenance
+              << "\n"
               << "settings:               " << r.parts << " parts, seed " << r.seed << ", belt "
               << r.belt_speed_mm_s << " mm/s, touching " << r.touching_share << ", clear-grip "
               << (r.clear_grip_test ? "on" : "off") << ", servo " << r.servo << ", calib error "
@@ -127,8 +134,8 @@ int runRun(const CommandLine& args) {
               << r.grasp_error_max_mm << "\n"
               << "cycle time (s):         " << r.cycle_time_s << "\n"
               << "picks per minute:       " << r.picks_per_min << " (robot allows "
-              << r.robot_limit_picks_per_min << ", offered " << r.offered_per_min
-              << " (--rate " << r.arrival_per_min << " free-standing, plus the touching))\n"
+              << r.robot_limit_picks_per_min << ", offered " << r.offered_per_min << " (--rate "
+              << r.arrival_per_min << " free-standing, plus the touching))\n"
               << "simulation speed-up:    " << r.sim_speedup << "x real time (" << r.sim_time_s
               << " s of belt in " << r.wall_time_s << " s; " << r.sim_speedup_cpu
               << "x by processor time, " << r.cpu_time_s << " s)\n";
@@ -138,7 +145,8 @@ int runRun(const CommandLine& args) {
 const RegisterCommand reg{
     {"run",
      "run [--parts N] [--seed S] [--belt-speed MM_S] [--touching SHARE] [--no-clear-grip] "
-     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--json]   simulate the conveyor cell",
+     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--json]   simulate the "
+     "conveyor cell",
      {"--no-clear-grip", "--json"},
      runRun}};
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 
@@ -17,9 +17,9 @@
 #include "grasp/GraspFrames.h"
 #include "robot/JointMotion.h"
 #include "robot/StraightMotion.h"
+#include "vision/FindResult.h"
 #include "vision/ObjectFinder.h"
 #include "vision/Segmenter.h"
-#include "vision/FindResult.h"
 
 namespace visguide {
 
@@ -28,9 +28,9 @@ namespace {
 enum class Outcome { Pending, Picked, Collided, GraspFailed, Skipped, Missed };
 
 struct TrackInfo {
-    int grip = -1;            // grip index chosen on the latest image wholly in view
-    bool tested = false;      // a clear-grip decision exists
-    int true_part = 0;        // arrival id it matched at its latest sighting (0: none)
+    int grip = -1;        // grip index chosen on the latest image wholly in view
+    bool tested = false;  // a clear-grip decision exists
+    int true_part = 0;    // arrival id it matched at its latest sighting (0: none)
     Outcome outcome = Outcome::Pending;
 };
 
@@ -69,6 +69,15 @@ PickingCell::PickingCell(const SampleCell& cell, PickingCellConfig config)
         throw std::invalid_argument("calibration error must be in [0, 50] mm, got " +
                                     std::to_string(config_.calib_error_mm));
     if (cell_.classes.empty()) throw std::invalid_argument("the cell has no taught classes");
+    // The run reads each grip's two fingers (the servo's finger offset, the collision referee).
+    for (const auto& c : cell_.classes) {
+        if (c.grips.empty()) throw std::invalid_argument("class '" + c.name + "' has no grips");
+        for (std::size_t g = 0; g < c.grips.size(); ++g)
+            if (c.grips[g].fingers.size() != 2)
+                throw std::invalid_argument("class '" + c.name + "' grip " + std::to_string(g + 1) +
+                                            " has " + std::to_string(c.grips[g].fingers.size()) +
+                                            " fingers, expected 2");
+    }
     if (config_.class_mix.empty())
         for (const auto& c : cell_.classes) config_.class_mix[c.name] = 1.0;
     for (const auto& [name, w] : config_.class_mix) (void)cell_.taught(name);
@@ -122,15 +131,17 @@ RunReport PickingCell::run() {
     // How far from C a finger of any grip of a class can reach (mm): the clear-grip test only
     // needs the mask that far around the instance.
     std::map<std::string, double> reach_mm;
-    for (const auto& [name, w] : cfg.class_mix) reach_mm[name] = ClearGripWindow::reachMm(taught[name]->grips);
+    for (const auto& [name, w] : cfg.class_mix)
+        reach_mm[name] = ClearGripWindow::reachMm(taught[name]->grips);
     Segmenter segmenter;
     segmenter.setReference(empty_belt);
     // The belt model comes from the whole frame, once per image; only the windows around the
     // instances are thresholded (see ClearGripWindow for why a window is never segmented alone).
     const ClearGripWindow clear_grip(segmenter, calib);
     const Grip& any_grip = cell_.classes.front().grips.front();
-    ServoCell servo_cell{cell_.robot, cell_.robot, cell_.X_flange_tool, cell_.camera, calib,
-                         any_grip.opening_mm / 2 + any_grip.fingers.front().width_mm / 2};
+    ServoCell servo_cell{
+        cell_.robot,  cell_.robot, cell_.X_flange_tool,
+        cell_.camera, calib,       any_grip.opening_mm / 2 + any_grip.fingers.front().width_mm / 2};
     const LookAndMoveServo servo(cfg.servo, servo_cell, cfg.servo_settings);
     const ScaraModel& robot = cell_.robot;  // the controller's model
     const ArmConfig arm = ArmConfig::Lefty;
@@ -148,8 +159,9 @@ RunReport PickingCell::run() {
     if (cfg.servo == ServoStructure::EndpointClosedLoop)
         window.downstream_mm = std::min(window.downstream_mm, view_hi - 20);
     // Checks the window once (planFrom makes a planner per start state).
-    (void)InterceptionPlanner(window, conveyor.direction(), conveyor.speed(),
-                              [&](const Location&, const Location& to) { return jointTime(q, to); });
+    (void)InterceptionPlanner(
+        window, conveyor.direction(), conveyor.speed(),
+        [&](const Location&, const Location& to) { return jointTime(q, to); });
     auto encoderTravel = [&](double t) {
         return conveyor.travelFromCount(conveyor.encoderCountAt(t));
     };
@@ -160,8 +172,8 @@ RunReport PickingCell::run() {
     // The interception of track `id`'s grip from joints q_from at time t_from.
     auto planFrom = [&](int id, double t_from, const JointVector& q_from) {
         const TrackInfo& ti = info[id];
-        const Grip& grip = taught.at(tracker.find(id)->class_name)->grips.at(
-            static_cast<size_t>(ti.grip));
+        const Grip& grip =
+            taught.at(tracker.find(id)->class_name)->grips.at(static_cast<size_t>(ti.grip));
         const Location X_obj_tool = gripTrans(grip.gs);
         auto approach = [&](double time) {
             const Location X_vis_C = tracker.predict(id, encoderTravel(time));
@@ -171,10 +183,9 @@ RunReport PickingCell::run() {
                     X_obj_tool)
                 .shift(0, 0, cfg.approach_height_mm);
         };
-        const InterceptionPlanner from(window, conveyor.direction(), conveyor.speed(),
-                                       [&](const Location&, const Location& to) {
-                                           return jointTime(q_from, to);
-                                       });
+        const InterceptionPlanner from(
+            window, conveyor.direction(), conveyor.speed(),
+            [&](const Location&, const Location& to) { return jointTime(q_from, to); });
         return from.plan(t_from, forwardKinematics(robot, q_from, cell_.X_flange_tool), approach,
                          kDwellS);
     };
@@ -196,8 +207,10 @@ RunReport PickingCell::run() {
     rep.arrival_per_min = cfg.rate_per_min;
     rep.provenance = cell_.provenance;
 
-    const double half_view_along = cell_.camera.height * cell_.camera.mmPerPixelAt(cell_.table_z) / 2;
-    const double view_centre_along = conveyor.along(cell_.camera.X_base_cam.translation().head<2>());
+    const double half_view_along =
+        cell_.camera.height * cell_.camera.mmPerPixelAt(cell_.table_z) / 2;
+    const double view_centre_along =
+        conveyor.along(cell_.camera.X_base_cam.translation().head<2>());
     std::vector<OverBelt> over_belt;
     double grasp_err_sum = 0;
     int grasps = 0, converged = 0;
@@ -213,8 +226,8 @@ RunReport PickingCell::run() {
         return conveyor.carry(a.pose_at_zero, conveyor.travelAt(t));
     };
     auto partAlong = [&](const PartArrival& a, double t) {
-        const Eigen::Vector2d c = polygon::placed({shapes[a.class_name]->centroid()},
-                                                  partPose(a, t))[0];
+        const Eigen::Vector2d c =
+            polygon::placed({shapes[a.class_name]->centroid()}, partPose(a, t))[0];
         return conveyor.along(c);
     };
     // The real scene at time t near the along-belt range [lo, hi].
@@ -235,8 +248,8 @@ RunReport PickingCell::run() {
     };
 
     auto processImage = [&](int k, double t) {
-        Scene scene = sceneAt(t, view_centre_along - half_view_along,
-                              view_centre_along + half_view_along);
+        Scene scene =
+            sceneAt(t, view_centre_along - half_view_along, view_centre_along + half_view_along);
         for (const OverBelt& ob : over_belt)
             if (t >= ob.t0 && t <= ob.t1)
                 scene.fingers.insert(scene.fingers.end(), ob.fingers.begin(), ob.fingers.end());
@@ -264,8 +277,8 @@ RunReport PickingCell::run() {
             const bool whole = cell_.camera.contains(uv, margin);
             const Eigen::Vector2d p_vis_C = calib.pixelToVis(uv);
             const double theta = calib.pixelAngleToVisDeg(uv, inst.angle_deg);
-            Sighting s{inst.model, Location::trans(p_vis_C.x(), p_vis_C.y(), 0, theta), travel,
-                       k, whole};
+            Sighting s{inst.model, Location::trans(p_vis_C.x(), p_vis_C.y(), 0, theta), travel, k,
+                       whole};
             const int id = tracker.update(s);
             TrackInfo& ti = info[id];
             const Track* tr = tracker.find(id);
@@ -277,7 +290,8 @@ RunReport PickingCell::run() {
                         belt_fitted = true;
                         if (belt.belt_doubtful) rep.doubtful_belt_images++;
                     }
-                    ti.grip = clear_grip.firstClear(frame.image, belt, tc.grips, reach_mm.at(tc.name), inst);
+                    ti.grip = clear_grip.firstClear(frame.image, belt, tc.grips,
+                                                    reach_mm.at(tc.name), inst);
                     clear_grip_ms += msSince(c0);
                 } else {
                     ti.grip = 0;  // the first taught grip, unchecked
@@ -296,7 +310,9 @@ RunReport PickingCell::run() {
             }
             if (ti.true_part) part_seen[ti.true_part] = true;
         }
-        vision_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - v0).count();
+        vision_ms +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - v0)
+                .count();
         if (cfg.on_event) {
             CellEvent ev;
             ev.kind = CellEvent::Kind::Image;
@@ -324,9 +340,9 @@ RunReport PickingCell::run() {
                                  Location::rz(360.0 * k / order) *
                                  Location::trans(-c.x(), -c.y(), 0);
             const Location ideal = X_base_part * sym * tc.X_part_tool.at(static_cast<size_t>(grip));
-            best = std::min(best, (ideal.translation().head<2>() -
-                                   X_base_tool_true.translation().head<2>())
-                                      .norm());
+            best = std::min(
+                best,
+                (ideal.translation().head<2>() - X_base_tool_true.translation().head<2>()).norm());
         }
         return best;
     };
@@ -335,7 +351,8 @@ RunReport PickingCell::run() {
     const double t_end_all = [&] {
         double s_last = 0;
         for (const PartArrival& a : arrivals) s_last = std::max(s_last, a.arrival_travel_mm);
-        return conveyor.timeAtTravel(s_last + (cfg.window.downstream_mm - arrival_cfg.entry_along_mm) + 60);
+        return conveyor.timeAtTravel(s_last +
+                                     (cfg.window.downstream_mm - arrival_cfg.entry_along_mm) + 60);
     }();
     int k_img = static_cast<int>(std::ceil(conveyor.travelAt(0) / cfg.trigger_mm));
     double t_robot = 0;
@@ -408,7 +425,8 @@ RunReport PickingCell::run() {
                 ti.outcome = Outcome::Missed;
                 continue;
             }
-            const ServoResult sr = servo.run(q_app, icpt.t_meet, X_vis_obj, X_obj_tool, v_belt_base);
+            const ServoResult sr =
+                servo.run(q_app, icpt.t_meet, X_vis_obj, X_obj_tool, v_belt_base);
             if (sr.converged) converged++;
             const Location X_tool_true = servo.trueTool(sr.q);
             const double t_grasp = sr.t_end;
@@ -485,13 +503,14 @@ RunReport PickingCell::run() {
             }
             // Depart straight up, then to the class's bin and open.
             const double t_close = t_grasp + cfg.close_time_s;
-            const Location X_depart = forwardKinematics(robot, sr.q, cell_.X_flange_tool)
-                                          .shift(v_belt_base.x() * 0.1, v_belt_base.y() * 0.1,
-                                                 cfg.approach_height_mm);
+            const Location X_depart =
+                forwardKinematics(robot, sr.q, cell_.X_flange_tool)
+                    .shift(v_belt_base.x() * 0.1, v_belt_base.y() * 0.1, cfg.approach_height_mm);
             const StraightMotion depart(robot, sr.q, X_depart, arm, cell_.X_flange_tool,
                                         cfg.robot_speed_percent);
             const JointVector q_bin = binJoints(tr.class_name, depart.to());
-            const double to_bin = JointMotion(robot, depart.to(), q_bin, cfg.robot_speed_percent).duration();
+            const double to_bin =
+                JointMotion(robot, depart.to(), q_bin, cfg.robot_speed_percent).duration();
             over_belt.push_back({icpt.t_meet, t_close + depart.duration(), fingers});
             if (over_belt.size() > 8) over_belt.erase(over_belt.begin());
             const double t_done = t_close + depart.duration() + to_bin + cfg.open_time_s;
@@ -508,7 +527,8 @@ RunReport PickingCell::run() {
     for (const Track& tr : tracker.tracks()) {
         const TrackInfo& ti = info[tr.id];
         if (ti.true_part == 0) {
-            if (ti.outcome == Outcome::Pending || ti.outcome == Outcome::Missed) rep.false_tracks += 0;
+            if (ti.outcome == Outcome::Pending || ti.outcome == Outcome::Missed)
+                rep.false_tracks += 0;
             continue;
         }
         Outcome& po = part_outcome[ti.true_part];
@@ -518,14 +538,23 @@ RunReport PickingCell::run() {
     for (size_t id = 1; id < part_outcome.size(); ++id) {
         if (part_seen[id]) rep.parts_seen++;
         switch (part_outcome[id]) {
-            case Outcome::Picked: rep.picked++; break;
-            case Outcome::Collided: break;  // counted in collisions
-            case Outcome::GraspFailed: rep.grasp_failed++; break;
-            case Outcome::Skipped: rep.skipped_no_clear_grip++; break;
+            case Outcome::Picked:
+                rep.picked++;
+                break;
+            case Outcome::Collided:
+                break;  // counted in collisions
+            case Outcome::GraspFailed:
+                rep.grasp_failed++;
+                break;
+            case Outcome::Skipped:
+                rep.skipped_no_clear_grip++;
+                break;
             case Outcome::Missed:
             case Outcome::Pending:
-                if (part_seen[id]) rep.missed++;
-                else rep.not_seen++;
+                if (part_seen[id])
+                    rep.missed++;
+                else
+                    rep.not_seen++;
                 break;
         }
     }
@@ -540,10 +569,9 @@ RunReport PickingCell::run() {
         first_arrival = std::min(first_arrival, conveyor.timeAtTravel(a.arrival_travel_mm));
         last_arrival = std::max(last_arrival, conveyor.timeAtTravel(a.arrival_travel_mm));
     }
-    const double stream_s =
-        arrivals.size() > 1
-            ? (last_arrival - first_arrival) * arrivals.size() / (arrivals.size() - 1.0)
-            : 60.0 / cfg.rate_per_min;
+    const double stream_s = arrivals.size() > 1 ? (last_arrival - first_arrival) * arrivals.size() /
+                                                      (arrivals.size() - 1.0)
+                                                : 60.0 / cfg.rate_per_min;
     rep.offered_per_min = arrivals.size() * 60.0 / std::max(1e-9, stream_s);
     rep.picks_per_min = rep.picked * 60.0 / std::max(1e-9, stream_s);
     rep.servo_converged_share = grasps ? double(converged) / grasps : 0;

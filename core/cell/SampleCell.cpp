@@ -65,6 +65,12 @@ SampleCell SampleCell::fromClasses(const std::vector<ClassSpec>& specs,
     for (const ClassSpec& spec : specs) {
         if (spec.grips.empty())
             throw std::invalid_argument("class '" + spec.name + "' has no grips taught");
+        for (std::size_t g = 0; g < spec.grips.size(); ++g)
+            if (spec.grips[g].fingers.size() != 2)
+                throw std::invalid_argument("class '" + spec.name + "' grip " +
+                                            std::to_string(g + 1) + " has " +
+                                            std::to_string(spec.grips[g].fingers.size()) +
+                                            " fingers; the cell's gripper has 2");
         TaughtClass tc;
         tc.name = spec.name;
         tc.shape = samplePart(spec.name);
@@ -141,8 +147,7 @@ SampleCell SampleCell::build(const std::vector<std::string>& class_names) {
         const Location X_base_part = Location::trans(pose.x, pose.y, cell.table_z, pose.theta_deg);
         for (const GripPlacement& g : placementsFor(name)) {
             // Tool point at mid-thickness of the part: the fingers hold its edges.
-            const Location X_part_tool =
-                downTool(g.x, g.y, meccano::kThickness / 2, g.beta_deg);
+            const Location X_part_tool = downTool(g.x, g.y, meccano::kThickness / 2, g.beta_deg);
             const Location pt_rob = X_base_part * X_part_tool;  // HERE pt.rob
             if (!isReachable(cell.robot, pt_rob, ArmConfig::Lefty, cell.X_flange_tool))
                 throw std::runtime_error("teaching pose of " + name + " is not reachable");

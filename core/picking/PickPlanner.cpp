@@ -9,8 +9,7 @@ namespace visguide {
 namespace {
 
 double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-        .count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The angles at which a part of this symmetry order looks the same.
@@ -40,9 +39,13 @@ PickPlanner::PickPlanner(Calibration calibration, const std::vector<PartClassRec
         try {
             model = ShapeModel::fromJson(record.model_json);
         } catch (const std::exception& e) {
-            throw std::runtime_error("class '" + record.name +
-                                     "': its recognition model does not load: " + e.what());
+            // The database's content is at fault, not the program.
+            throw std::invalid_argument("class '" + record.name +
+                                        "': its recognition model does not load: " + e.what());
         }
+        // Instances are reported under the model's name and find their grips by it: the class's
+        // name rules (a database renamed before models carried the new name still works).
+        model.rename(record.name);
         finder_.addModel(model);
         classes_.push_back({model.name(), model.symmetryOrder(), record.grips});
     }

@@ -10,11 +10,10 @@
 // operator's order of grips stays the order of preference. A round part (order 0) is tried at
 // 12 turns of 30 deg.
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "calib/Calibration.h"
 #include "geometry/Location.h"
@@ -32,32 +31,32 @@ namespace visguide {
 
 struct PickSettings {
     std::string robot_model = "cobra-s800";
-    Location X_flange_tool;          // V+ TOOL
+    Location X_flange_tool;  // V+ TOOL
     ClearGripTolerance tolerance;
     FinderSettings finder;
 };
 
 struct GripPlan {
-    int number = 0;                 // 1-based, in the order taught
-    int turn = 0;                   // which of the symmetric equivalents (0 = as located)
-    bool clear = false;             // the clear-grip test passed
-    bool reachable = false;         // the robot reaches location in some arm configuration
-    std::string reason;             // why it cannot be used; empty when clear and reachable
-    Location X_vis_obj;             // vis.loc for this grip
-    Location X_base_tool;           // x_n^0: where the tool goes, whether clear or not
-    GripClearance clearance;        // per finger
+    int number = 0;           // 1-based, in the order taught
+    int turn = 0;             // which of the symmetric equivalents (0 = as located)
+    bool clear = false;       // the clear-grip test passed
+    bool reachable = false;   // the robot reaches location in some arm configuration
+    std::string reason;       // why it cannot be used; empty when clear and reachable
+    Location X_vis_obj;       // vis.loc for this grip
+    Location X_base_tool;     // x_n^0: where the tool goes, whether clear or not
+    GripClearance clearance;  // per finger
 };
 
 struct InstancePlan {
-    Instance instance;              // pixels: the model frame (C, MIA)
+    Instance instance;  // pixels: the model frame (C, MIA)
     Eigen::Vector2d p_vis_C = Eigen::Vector2d::Zero();
-    double theta_vis_deg = 0;       // model frame heading in vis
-    Location X_base_obj;            // the model frame in the robot base
+    double theta_vis_deg = 0;  // model frame heading in vis
+    Location X_base_obj;       // the model frame in the robot base
     // One entry per taught grip, in the order taught: the first of its symmetric turns that is
     // clear and reachable, else its turn 0 (so every grip's location is reported).
     std::vector<GripPlan> grips;
-    int chosen = -1;                // index into grips of CF (the first usable grip), or -1
-    std::string why_none;           // when chosen == -1
+    int chosen = -1;       // index into grips of CF (the first usable grip), or -1
+    std::string why_none;  // when chosen == -1
 };
 
 struct PickPlan {
@@ -68,9 +67,9 @@ struct PickPlan {
 };
 
 class PickPlanner {
-public:
-    // Installs the classes (ShapeModel JSON and grips) for the run; throws std::runtime_error
-    // naming the class whose model does not parse.
+  public:
+    // Installs the classes (ShapeModel JSON and grips) for the run, each model under its class's
+    // name; throws std::invalid_argument naming the class whose model does not parse.
     PickPlanner(Calibration calibration, const std::vector<PartClassRecord>& classes,
                 PickSettings settings = {});
 
@@ -84,7 +83,7 @@ public:
     const ObjectFinder& finder() const { return finder_; }
     const Segmenter& segmenter() const { return segmenter_; }
 
-private:
+  private:
     struct ClassGrips {
         std::string name;
         int symmetry_order = 1;
