@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "calib/CalibrationFit.h"
+#include "limits/InputLimits.h"
+#include "limits/TextInput.h"
 
 namespace visguide {
 namespace {
@@ -43,7 +45,8 @@ Eigen::Matrix2d jacobianOf(const Eigen::Matrix3d& H, const Eigen::Vector2d& p) {
 
 double readNumber(const cv::FileStorage& fs, const std::string& key, const std::string& source) {
     const cv::FileNode node = fs[key];
-    if (node.empty() || node.isNone()) throw std::runtime_error(source + ": missing key '" + key + "'");
+    if (node.empty() || node.isNone())
+        throw std::runtime_error(source + ": missing key '" + key + "'");
     if (!node.isReal() && !node.isInt())
         throw std::runtime_error(source + ": key '" + key + "' is not a number");
     const double v = static_cast<double>(node);
@@ -53,16 +56,18 @@ double readNumber(const cv::FileStorage& fs, const std::string& key, const std::
 
 int readInt(const cv::FileStorage& fs, const std::string& key, const std::string& source) {
     const double v = readNumber(fs, key, source);
-    if (v != std::floor(v) || v < 1 || v > 1e6)
+    if (v != std::floor(v) || v < 1 || v > limits::kMaxImageSide)
         throw std::runtime_error(source + ": key '" + key + "' = " + std::to_string(v) +
-                                 " is not a positive image size in pixels");
+                                 " is not a positive image size in pixels (at most " +
+                                 std::to_string(limits::kMaxImageSide) + ")");
     return static_cast<int>(v);
 }
 
 std::string readString(const cv::FileStorage& fs, const std::string& key,
                        const std::string& source) {
     const cv::FileNode node = fs[key];
-    if (node.empty() || node.isNone()) throw std::runtime_error(source + ": missing key '" + key + "'");
+    if (node.empty() || node.isNone())
+        throw std::runtime_error(source + ": missing key '" + key + "'");
     if (!node.isString()) throw std::runtime_error(source + ": key '" + key + "' is not a string");
     return static_cast<std::string>(node);
 }
@@ -70,11 +75,15 @@ std::string readString(const cv::FileStorage& fs, const std::string& key,
 Calibration parse(const std::string& yaml, const std::string& source) {
     if (yaml.find_first_not_of(" \t\r\n") == std::string::npos)
         throw std::runtime_error(source + ": is empty, not a calibration YAML");
+    // OpenCV's YAML parser recurses once per level: a deep text would overflow the stack.
+    requireYamlNesting(yaml, source);
     cv::FileStorage fs;
     try {
-        fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+        fs.open(yaml,
+                cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     } catch (const cv::Exception& e) {
-        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) + ")");
+        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) +
+                                 ")");
     }
     if (!fs.isOpened() || !fs.root().isMap())
         throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (no top-level map)");
@@ -89,6 +98,11 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     cal.table_z = readNumber(fs, "table_z", source);
     cal.image_width = readInt(fs, "image_width", source);
     cal.image_height = readInt(fs, "image_height", source);
+    if (double(cal.image_width) * cal.image_height > limits::kMaxImageMegapixels * 1e6)
+        throw std::runtime_error(source + ": image size " + std::to_string(cal.image_width) + "x" +
+                                 std::to_string(cal.image_height) + " is over the limit of " +
+                                 std::to_string(int(limits::kMaxImageMegapixels)) +
+                                 " megapixels for an image");
     cal.rms_mm = readNumber(fs, "rms_mm", source);
 
     const cv::FileNode hnode = fs["H_base_px"];
@@ -98,7 +112,8 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     try {
         hnode >> H;
     } catch (const cv::Exception& e) {
-        throw std::runtime_error(source + ": key 'H_base_px' is not an OpenCV matrix (" + oneLine(e.err) + ")");
+        throw std::runtime_error(source + ": key 'H_base_px' is not an OpenCV matrix (" +
+                                 oneLine(e.err) + ")");
     }
     if (H.rows != 3 || H.cols != 3 || H.channels() != 1)
         throw std::runtime_error(source + ": key 'H_base_px' must be a 3x3 matrix, got " +
@@ -134,7 +149,8 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     if (cal.model != CalibrationModel::Homography) {
         const Eigen::RowVector3d bottom = M.row(2);
         if ((bottom - Eigen::RowVector3d(0, 0, 1)).norm() > 1e-12)
-            throw std::runtime_error(source + ": H_base_px of an " + std::string(calibrationModelName(cal.model)) +
+            throw std::runtime_error(source + ": H_base_px of an " +
+                                     std::string(calibrationModelName(cal.model)) +
                                      " map must end in the row 0 0 1");
         const Eigen::Matrix2d A = M.topLeftCorner<2, 2>();
         if (std::abs(A.determinant()) <= 1e-12 * A.squaredNorm())
@@ -144,7 +160,8 @@ Calibration parse(const std::string& yaml, const std::string& source) {
             const Eigen::Matrix2d AtA = A.transpose() * A;
             const double s2 = 0.5 * AtA.trace();
             if ((AtA - s2 * Eigen::Matrix2d::Identity()).norm() > 1e-9 * s2)
-                throw std::runtime_error(source + ": H_base_px is not a similarity (axes not "
+                throw std::runtime_error(source +
+                                         ": H_base_px is not a similarity (axes not "
                                          "orthogonal or scaled unequally)");
         }
     }
@@ -210,10 +227,11 @@ double Calibration::visAngleToPixelDeg(const Eigen::Vector2d& uv, double angle_v
 }
 
 std::string Calibration::toYaml() const {
-    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
-                                   cv::FileStorage::FORMAT_YAML);
-    fs.writeComment("VisGuide camera-robot calibration, the paper's to.cam[cam]. H_base_px maps "
-                    "pixels (u, v, 1) to base mm (x, y, 1).");
+    cv::FileStorage fs(
+        ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    fs.writeComment(
+        "VisGuide camera-robot calibration, the paper's to.cam[cam]. H_base_px maps "
+        "pixels (u, v, 1) to base mm (x, y, 1).");
     fs << "camera_name" << camera_name;
     fs << "model" << calibrationModelName(model);
     fs << "image_width" << image_width;
@@ -226,8 +244,9 @@ std::string Calibration::toYaml() const {
     fs << "rms_mm" << rms_mm;
     fs << "residuals_mm" << residuals_mm;
     // Derived, for a reader of the file; load() recomputes them from H_base_px.
-    fs.writeComment("Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, "
-                    "pitch, roll");
+    fs.writeComment(
+        "Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, "
+        "pitch, roll");
     const LocationTuple t = X_base_vis().decompose();
     fs << "X_base_vis" << std::vector<double>{t.x, t.y, t.z, t.yaw, t.pitch, t.roll};
     fs << "mm_per_px" << mmPerPixel();
@@ -245,8 +264,8 @@ void Calibration::save(const std::string& path) const {
     // Written beside the target and renamed over it, so a crash never leaves half a file.
     std::random_device rd;
     const fs::path target(path);
-    const fs::path tmp = target.parent_path() /
-                         ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
+    const fs::path tmp =
+        target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw std::runtime_error("cannot write calibration file '" + path + "'");
@@ -274,11 +293,8 @@ Calibration Calibration::load(const std::string& path) {
         throw std::runtime_error("calibration file '" + path + "': no such file");
     if (fs::is_directory(path, ec))
         throw std::runtime_error("calibration file '" + path + "': is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("calibration file '" + path + "': cannot be opened");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), "calibration file '" + path + "'");
+    const std::string what = "calibration file '" + path + "'";
+    return parse(readTextFileBounded(path, what), what);
 }
 
 }  // namespace visguide

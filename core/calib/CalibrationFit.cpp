@@ -1,12 +1,16 @@
 #include "calib/CalibrationFit.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <Eigen/Cholesky>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
+
+#include "limits/InputLimits.h"
 
 namespace visguide {
 namespace {
@@ -39,8 +43,8 @@ void checkNotCollinear(const std::vector<Eigen::Vector2d>& pts, const char* what
     if (!(r >= CalibrationFit::kMinSpreadRatio))
         throw std::invalid_argument(std::string("the ") + what +
                                     " are collinear: smallest/largest singular value of their "
-                                    "spread is " + fmt(r) + ", below " +
-                                    fmt(CalibrationFit::kMinSpreadRatio));
+                                    "spread is " +
+                                    fmt(r) + ", below " + fmt(CalibrationFit::kMinSpreadRatio));
 }
 
 void checkDistinct(const std::vector<Eigen::Vector2d>& pts, const char* what) {
@@ -48,12 +52,34 @@ void checkDistinct(const std::vector<Eigen::Vector2d>& pts, const char* what) {
     double extent = 0;
     for (const auto& p : pts) extent = std::max(extent, (p - pts.front()).norm());
     const double tol = 1e-9 * std::max(extent, 1.0);
-    for (size_t i = 0; i < pts.size(); ++i)
-        for (size_t j = i + 1; j < pts.size(); ++j)
-            if ((pts[i] - pts[j]).norm() <= tol)
-                throw std::invalid_argument("pairs " + std::to_string(i + 1) + " and " +
-                                            std::to_string(j + 1) + " have the same " + what +
-                                            " " + point(pts[i]));
+    // Points on a grid of cells tol wide: two points within tol lie in the same or in adjacent
+    // cells, so each point is compared with the few earlier ones around it (linear on distinct
+    // points; the pairwise loop this replaces took minutes on 200,000 pairs). The first point
+    // that repeats an earlier one is reported, with the earliest one it repeats.
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+    cells.reserve(pts.size());
+    const auto key = [](std::int64_t cx, std::int64_t cy) {
+        return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint64_t>(cy & 0xffffffff);
+    };
+    for (std::size_t j = 0; j < pts.size(); ++j) {
+        // |p - front| <= extent = 1e9 tol, so the cell indices fit easily.
+        const Eigen::Vector2d q = (pts[j] - pts.front()) / tol;
+        const auto cx = static_cast<std::int64_t>(std::floor(q.x()));
+        const auto cy = static_cast<std::int64_t>(std::floor(q.y()));
+        std::size_t first = pts.size();
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy) {
+                const auto it = cells.find(key(cx + dx, cy + dy));
+                if (it == cells.end()) continue;
+                for (const std::size_t i : it->second)
+                    if (i < first && (pts[i] - pts[j]).norm() <= tol) first = i;
+            }
+        if (first < pts.size())
+            throw std::invalid_argument("pairs " + std::to_string(first + 1) + " and " +
+                                        std::to_string(j + 1) + " have the same " + what + " " +
+                                        point(pts[first]));
+        cells[key(cx, cy)].push_back(j);
+    }
 }
 
 // With exactly four pairs a homography is determined only if no three are collinear.
@@ -109,9 +135,12 @@ Eigen::Matrix3d fromLinear(const Eigen::Matrix2d& A, const Eigen::Vector2d& t) {
 
 const char* calibrationModelName(CalibrationModel model) {
     switch (model) {
-        case CalibrationModel::Similarity: return "similarity";
-        case CalibrationModel::Affine: return "affine";
-        case CalibrationModel::Homography: return "homography";
+        case CalibrationModel::Similarity:
+            return "similarity";
+        case CalibrationModel::Affine:
+            return "affine";
+        case CalibrationModel::Homography:
+            return "homography";
     }
     return "unknown";
 }
@@ -131,9 +160,9 @@ int CalibrationFit::minimumPairs(CalibrationModel model) {
 void CalibrationFit::validate(const std::vector<CalibrationPair>& pairs, CalibrationModel model) {
     const int need = minimumPairs(model);
     if (static_cast<int>(pairs.size()) < need)
-        throw std::invalid_argument("a " + std::string(calibrationModelName(model)) + " fit needs at least " +
-                                    std::to_string(need) + " point pairs, got " +
-                                    std::to_string(pairs.size()));
+        throw std::invalid_argument("a " + std::string(calibrationModelName(model)) +
+                                    " fit needs at least " + std::to_string(need) +
+                                    " point pairs, got " + std::to_string(pairs.size()));
     std::vector<Eigen::Vector2d> uvs, xys;
     for (size_t i = 0; i < pairs.size(); ++i) {
         const auto& p = pairs[i];
@@ -185,7 +214,8 @@ Eigen::Matrix3d CalibrationFit::fitSimilarity(const std::vector<CalibrationPair>
         }
     }
     if (!std::isfinite(best_sse))
-        throw std::invalid_argument("similarity fit failed: no positive scale for either handedness");
+        throw std::invalid_argument(
+            "similarity fit failed: no positive scale for either handedness");
     return best;
 }
 
@@ -284,17 +314,32 @@ Eigen::Matrix3d CalibrationFit::fitHomography(const std::vector<CalibrationPair>
 Calibration CalibrationFit::fit(const std::vector<CalibrationPair>& pairs, CalibrationModel model,
                                 double table_z, int image_width, int image_height,
                                 const std::string& camera_name) {
-    if (!std::isfinite(table_z))
-        throw std::invalid_argument("table_z is not a finite number");
+    if (!std::isfinite(table_z)) throw std::invalid_argument("table_z is not a finite number");
     if (image_width <= 0 || image_height <= 0)
         throw std::invalid_argument("image size " + std::to_string(image_width) + "x" +
                                     std::to_string(image_height) + " is not positive");
+    if (image_width > limits::kMaxImageSide || image_height > limits::kMaxImageSide ||
+        double(image_width) * image_height > limits::kMaxImageMegapixels * 1e6)
+        throw std::invalid_argument("image size " + std::to_string(image_width) + "x" +
+                                    std::to_string(image_height) + " is over the limit of " +
+                                    std::to_string(int(limits::kMaxImageMegapixels)) +
+                                    " megapixels for an image");
+    if (pairs.size() > limits::kMaxCalibrationPairs)
+        throw std::invalid_argument(std::to_string(pairs.size()) +
+                                    " pairs, more than the limit of " +
+                                    std::to_string(limits::kMaxCalibrationPairs));
     Calibration cal;
     cal.model = model;
     switch (model) {
-        case CalibrationModel::Similarity: cal.H_base_px = fitSimilarity(pairs); break;
-        case CalibrationModel::Affine: cal.H_base_px = fitAffine(pairs); break;
-        case CalibrationModel::Homography: cal.H_base_px = fitHomography(pairs); break;
+        case CalibrationModel::Similarity:
+            cal.H_base_px = fitSimilarity(pairs);
+            break;
+        case CalibrationModel::Affine:
+            cal.H_base_px = fitAffine(pairs);
+            break;
+        case CalibrationModel::Homography:
+            cal.H_base_px = fitHomography(pairs);
+            break;
     }
     cal.table_z = table_z;
     cal.image_width = image_width;

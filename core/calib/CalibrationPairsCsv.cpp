@@ -7,6 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "limits/InputLimits.h"
+#include "limits/TextInput.h"
+
 namespace visguide {
 namespace {
 
@@ -66,6 +69,10 @@ std::vector<CalibrationPair> CalibrationPairsCsv::parse(const std::string& text,
                                             "' is not a finite number");
             values[c] = v;
         }
+        if (pairs.size() >= limits::kMaxCalibrationPairs)
+            throw std::invalid_argument(where + ": more than " +
+                                        std::to_string(limits::kMaxCalibrationPairs) +
+                                        " pairs, the limit for one calibration");
         pairs.push_back({{values[0], values[1]}, {values[2], values[3]}});
     }
     if (!header_seen)
@@ -79,11 +86,8 @@ std::vector<CalibrationPair> CalibrationPairsCsv::read(const std::string& path) 
         throw std::invalid_argument("pairs file '" + path + "': no such file");
     if (std::filesystem::is_directory(path, ec))
         throw std::invalid_argument("pairs file '" + path + "': is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::invalid_argument("pairs file '" + path + "': cannot be opened");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path);
+    // Bounded: /dev/zero or a runaway pipe is refused after 64 MiB, not read forever.
+    return parse(readTextFileBounded(path, "pairs file '" + path + "'"), path);
 }
 
 std::string CalibrationPairsCsv::format(const std::vector<CalibrationPair>& pairs, int digits) {
@@ -94,7 +98,8 @@ std::string CalibrationPairsCsv::format(const std::vector<CalibrationPair>& pair
     return out.str();
 }
 
-void CalibrationPairsCsv::write(const std::string& path, const std::vector<CalibrationPair>& pairs) {
+void CalibrationPairsCsv::write(const std::string& path,
+                                const std::vector<CalibrationPair>& pairs) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write pairs file '" + path + "'");
     out << format(pairs);

@@ -1,7 +1,8 @@
 #pragma once
 // CalibrationPairsCsv: the point-pair file of camera-robot calibration, header `u,v,x,y`:
 // pixels (centre of the top-left pixel at (0, 0), u right, v down), then robot base mm (z up).
-// Blank lines are skipped; every other line has exactly four finite numbers.
+// Blank lines are skipped; every other line has exactly four finite numbers. At most
+// limits::kMaxCalibrationPairs pairs, in a file of at most limits::kMaxTextFileBytes.
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 namespace visguide {
 
 class CalibrationPairsCsv {
-public:
+  public:
     // Throws std::invalid_argument naming the file, the line and what is wrong with it.
     static std::vector<CalibrationPair> read(const std::string& path);
     // `source` names the text in messages (a file name, or "pairs text").

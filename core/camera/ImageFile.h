@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "limits/InputLimits.h"
+
 namespace visguide {
 
 // Why an image file could not be had; what() is one line naming the file and the problem.
@@ -22,7 +24,7 @@ struct ImageReadError : std::runtime_error {
 struct ImageReadLimits {
     // Larger images are refused (after decoding: OpenCV's own decoder limit of 2^30 pixels
     // bounds the memory a decode can take). 100 MP is ten times a 10 MP industrial camera.
-    double max_megapixels = 100;
+    double max_megapixels = limits::kMaxImageMegapixels;
 };
 
 // The file as CV_8UC1. Throws ImageReadError when the file does not exist or is not a regular

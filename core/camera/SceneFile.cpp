@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "limits/TextInput.h"
 #include "scene/PartLibrary.h"
 
 namespace visguide {
@@ -32,8 +33,7 @@ double number(const json& obj, const char* key, double fallback, const std::stri
               const std::string& where) {
     if (!obj.contains(key)) return fallback;
     const json& v = obj.at(key);
-    if (!v.is_number())
-        fail(source, where + "." + key + " must be a number, got " + v.dump());
+    if (!v.is_number()) fail(source, where + "." + key + " must be a number, got " + v.dump());
     const double d = v.get<double>();
     if (!std::isfinite(d)) fail(source, where + "." + key + " is not a finite number");
     return d;
@@ -65,10 +65,19 @@ std::string text(const json& obj, const char* key, const std::string& fallback,
 }
 
 json readJson(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneFileError(path + ": no such file or not readable");
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw SceneFileError(path + ": no such file or not readable");
+    std::string text;
     try {
-        return json::parse(in);
+        // Bounded in size, and refused unparsed when nested deeper than any scene (the parser
+        // and the json values recurse).
+        text = readTextFileBounded(path, path);
+        requireJsonNesting(text, path);
+    } catch (const InputLimitError& e) {
+        throw SceneFileError(e.what());
+    }
+    try {
+        return json::parse(text);
     } catch (const json::parse_error& e) {
         throw SceneFileError(path + ": not valid JSON: " + e.what());
     } catch (const json::exception& e) {
@@ -112,8 +121,8 @@ RenderSettings parseRender(const json& r, const std::string& source, std::string
     else if (polarity == "bright-on-dark")
         s = RenderSettings::brightOnDark();
     else
-        fail(source, "render.polarity \"" + polarity +
-                         "\" is not one of dark-on-bright, bright-on-dark");
+        fail(source,
+             "render.polarity \"" + polarity + "\" is not one of dark-on-bright, bright-on-dark");
     s.belt_grey = number(r, "belt_grey", s.belt_grey, source, w);
     s.part_grey = number(r, "part_grey", s.part_grey, source, w);
     s.gain = number(r, "gain", s.gain, source, w);
@@ -133,8 +142,8 @@ RenderSettings parseRender(const json& r, const std::string& source, std::string
     s.random_highlights = integer(r, "random_highlights", 0, 0, 1000, source, w);
     s.texture_grey = number(r, "texture_grey", s.texture_grey, source, w);
     s.texture_scale_px = number(r, "texture_scale_px", s.texture_scale_px, source, w);
-    s.texture_seed = static_cast<std::uint64_t>(
-        integer(r, "texture_seed", 1, 0, 2147483647, source, w));
+    s.texture_seed =
+        static_cast<std::uint64_t>(integer(r, "texture_seed", 1, 0, 2147483647, source, w));
     s.seed = static_cast<std::uint64_t>(integer(r, "seed", 1, 0, 2147483647, source, w));
     if (r.contains("highlights")) {
         const json& hs = r.at("highlights");
@@ -234,10 +243,14 @@ SceneFile SceneFile::load(const std::string& path) {
 
 json SceneFile::toJson() const {
     json doc;
-    doc["camera"] = {{"x", camera.x},           {"y", camera.y},
-                     {"table_z", camera.table_z}, {"height_mm", camera.height_mm},
-                     {"mm_per_px", camera.mm_per_px}, {"yaw", camera.yaw_deg},
-                     {"width", camera.width},    {"height", camera.height}};
+    doc["camera"] = {{"x", camera.x},
+                     {"y", camera.y},
+                     {"table_z", camera.table_z},
+                     {"height_mm", camera.height_mm},
+                     {"mm_per_px", camera.mm_per_px},
+                     {"yaw", camera.yaw_deg},
+                     {"width", camera.width},
+                     {"height", camera.height}};
     const RenderSettings& s = render;
     json r = {{"polarity", polarity},
               {"belt_grey", s.belt_grey},
@@ -258,8 +271,10 @@ json SceneFile::toJson() const {
               {"seed", s.seed}};
     r["highlights"] = json::array();
     for (const auto& h : s.highlights)
-        r["highlights"].push_back(
-            {{"u", h.u}, {"v", h.v}, {"sigma_px", h.sigma_px}, {"amplitude_grey", h.amplitude_grey}});
+        r["highlights"].push_back({{"u", h.u},
+                                   {"v", h.v},
+                                   {"sigma_px", h.sigma_px},
+                                   {"amplitude_grey", h.amplitude_grey}});
     doc["render"] = r;
     doc["parts"] = json::array();
     for (const ScenePartSpec& p : parts)
