@@ -1,6 +1,9 @@
 #include "cli/CliSupport.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <filesystem>
 
 #include "camera/ImageFile.h"
 #include "cli/CommandLine.h"
@@ -37,6 +40,31 @@ ModelDatabase openDatabase(const std::string& path, OpenMode mode) {
     } catch (const StoreError& e) {
         throw UsageError(e.what());
     }
+}
+
+void requireDistinctFiles(const std::string& output, const std::string& output_flag,
+                          const std::string& input, const std::string& input_flag) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    bool same = false;
+    struct stat a {
+    }, b{};
+    if (::stat(output.c_str(), &a) == 0 && ::stat(input.c_str(), &b) == 0) {
+        same = a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+    } else {
+        const fs::path po = fs::weakly_canonical(output, ec);
+        const fs::path pi = ec ? fs::path() : fs::weakly_canonical(input, ec);
+        same = !ec && po == pi;
+    }
+    if (same)
+        throw UsageError(output_flag + " " + output + " is the same file as " + input_flag + " " +
+                         input + ": refusing to overwrite an input");
+}
+
+void requireNotDirectory(const std::string& output, const std::string& output_flag) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(output, ec))
+        throw UsageError(output_flag + " " + output + " is a directory, not a file to write");
 }
 
 std::string className(const std::string& name) {

@@ -21,6 +21,13 @@ Calibration readCalibration(const std::string& path);
 void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib);
 // MustExist for commands that read, CreateIfMissing for those that train.
 ModelDatabase openDatabase(const std::string& path, OpenMode mode);
+// UsageError when writing `output` would overwrite `input`: the same file (same device and
+// inode: hard links and symbolic links included) or, for an output not yet there, the same
+// canonical path. `output_flag` and `input_flag` name them in the message.
+void requireDistinctFiles(const std::string& output, const std::string& output_flag,
+                          const std::string& input, const std::string& input_flag);
+// UsageError when `output` is an existing directory (an image or JSON is written there).
+void requireNotDirectory(const std::string& output, const std::string& output_flag);
 // A class name as the database accepts it.
 std::string className(const std::string& name);
 

@@ -59,8 +59,7 @@ double CommandLine::number(const std::string& flag, double lo, double hi) const 
     return v;
 }
 
-double CommandLine::numberOr(const std::string& flag, double fallback, double lo,
-                             double hi) const {
+double CommandLine::numberOr(const std::string& flag, double fallback, double lo, double hi) const {
     return has(flag) ? number(flag, lo, hi) : fallback;
 }
 
@@ -80,10 +79,12 @@ std::vector<double> CommandLine::numbers(const std::string& flag, size_t count) 
     return out;
 }
 
-void CommandLine::allowOnly(const std::vector<std::string>& known) const {
+void CommandLine::allowOnly(const std::vector<std::string>& known, size_t max_positional) const {
     for (const auto& [flag, v] : values_)
         if (std::find(known.begin(), known.end(), flag) == known.end())
             throw UsageError("unknown option " + flag);
+    if (positional_.size() > max_positional)
+        throw UsageError("unexpected argument '" + positional_[max_positional] + "'");
 }
 
 std::map<std::string, Command>& commandRegistry() {

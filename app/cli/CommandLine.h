@@ -15,7 +15,7 @@ struct UsageError : std::runtime_error {
 };
 
 class CommandLine {
-public:
+  public:
     // `switches` are flags that take no value (e.g. "--json").
     CommandLine(int argc, char** argv, const std::vector<std::string>& switches);
 
@@ -29,12 +29,13 @@ public:
     // Comma-separated finite numbers, exactly `count` of them.
     std::vector<double> numbers(const std::string& flag, size_t count) const;
     const std::vector<std::string>& positional() const { return positional_; }
-    // Throws UsageError naming the first flag not in `known`.
-    void allowOnly(const std::vector<std::string>& known) const;
+    // Throws UsageError naming the first flag not in `known`, or the first positional argument
+    // beyond `max_positional` (a stray word is a typo, never silently ignored).
+    void allowOnly(const std::vector<std::string>& known, size_t max_positional = 0) const;
 
     static double parseNumber(const std::string& what, const std::string& text);
 
-private:
+  private:
     std::map<std::string, std::string> values_;
     std::vector<std::string> positional_;
 };

@@ -7,6 +7,7 @@
 #include "cli/CommandLine.h"
 #include "store/ClassExchange.h"
 #include "store/GripJson.h"
+#include "store/StoreValidation.h"
 #include "vision/ShapeModel.h"
 
 namespace visguide::cli {
@@ -21,26 +22,57 @@ std::string symmetryOf(const std::string& model_json) {
         const ShapeModel m = ShapeModel::fromJson(model_json);
         return m.isRound() ? "round" : std::to_string(m.symmetryOrder());
     } catch (const std::exception&) {
-        return "?";
+        return "invalid";
     }
 }
 
+// Why the class's recognition model cannot be used, or "" when it can.
+std::string modelProblem(const std::string& model_json) {
+    try {
+        (void)ShapeModel::fromJson(model_json);
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+// The import's model must be one the finder can search with (ShapeModel::fromJson refuses
+// anything out of range, over a limit or outside the model's radius).
+void checkModel(const std::string& model_json) { (void)ShapeModel::fromJson(model_json); }
+
 int runModels(const CommandLine& args) {
-    args.allowOnly({"--db", "--replace", "--as"});
+    args.allowOnly({"--db", "--replace", "--as"}, 3);
     const auto& pos = args.positional();
-    if (pos.empty()) throw UsageError("usage: visguide models list|show NAME|remove NAME|export NAME FILE|import FILE --db DB");
+    if (pos.empty())
+        throw UsageError(
+            "usage: visguide models list|show NAME|remove NAME|export NAME FILE|import FILE --db "
+            "DB");
     const std::string verb = pos[0];
     const std::string db_path = args.value("--db");
     try {
         if (verb == "list") {
             requireArgs(pos, 1, "list");
             const ModelDatabase db = openDatabase(db_path, OpenMode::ReadOnly);
-            const auto classes = db.loadAll();
             std::cout << std::left << std::setw(16) << "class" << std::setw(7) << "grips"
-                      << std::setw(10) << "symmetry" << "updated\n";
-            for (const auto& c : classes)
-                std::cout << std::left << std::setw(16) << c.name << std::setw(7) << c.grips.size()
-                          << std::setw(10) << symmetryOf(c.model_json) << c.updated_at << "\n";
+                      << std::setw(10) << "symmetry"
+                      << "updated\n";
+            // A class whose row fails validation is listed with the reason; it is never used
+            // (locate, teach-grasp and run refuse it).
+            for (const std::string& name : db.classNames()) {
+                std::optional<PartClassRecord> c;
+                try {
+                    c = db.loadClass(name);
+                } catch (const StoreError& e) {
+                    std::cout << std::left << std::setw(16) << name << std::setw(7) << "?"
+                              << std::setw(10) << "invalid" << e.what() << "\n";
+                    continue;
+                }
+                if (!c) continue;  // removed meanwhile
+                const std::string problem = modelProblem(c->model_json);
+                std::cout << std::left << std::setw(16) << c->name << std::setw(7)
+                          << c->grips.size() << std::setw(10) << symmetryOf(c->model_json)
+                          << (problem.empty() ? c->updated_at : problem) << "\n";
+            }
             return 0;
         }
         if (verb == "show") {
@@ -50,6 +82,8 @@ int runModels(const CommandLine& args) {
             if (!c) throw UsageError("no class '" + pos[1] + "' in " + db_path);
             std::cout << "class " << c->name << " (symmetry " << symmetryOf(c->model_json)
                       << ", created " << c->created_at << ", updated " << c->updated_at << ")\n";
+            if (const std::string problem = modelProblem(c->model_json); !problem.empty())
+                std::cout << "  recognition model invalid, not used: " << problem << "\n";
             std::cout << std::fixed << std::setprecision(3);
             for (size_t i = 0; i < c->grips.size(); ++i) {
                 const Grip& g = c->grips[i];
@@ -67,12 +101,15 @@ int runModels(const CommandLine& args) {
         if (verb == "remove") {
             requireArgs(pos, 2, "remove NAME");
             ModelDatabase db = openDatabase(db_path, OpenMode::MustExist);
-            if (!db.removeClass(pos[1])) throw UsageError("no class '" + pos[1] + "' in " + db_path);
+            if (!db.removeClass(pos[1]))
+                throw UsageError("no class '" + pos[1] + "' in " + db_path);
             std::cout << "removed class '" << pos[1] << "'\n";
             return 0;
         }
         if (verb == "export") {
             requireArgs(pos, 3, "export NAME FILE");
+            requireDistinctFiles(pos[2], "FILE", db_path, "--db");
+            requireNotDirectory(pos[2], "FILE");
             const ModelDatabase db = openDatabase(db_path, OpenMode::ReadOnly);
             if (!db.loadClass(pos[1])) throw UsageError("no class '" + pos[1] + "' in " + db_path);
             ClassExchange::exportClass(db, pos[1], pos[2]);
@@ -81,12 +118,19 @@ int runModels(const CommandLine& args) {
         }
         if (verb == "import") {
             requireArgs(pos, 2, "import FILE");
-            ModelDatabase db = openDatabase(db_path, OpenMode::CreateIfMissing);
+            requireDistinctFiles(db_path, "--db", pos[1], "FILE");
             std::optional<std::string> as;
             if (args.has("--as")) as = className(args.value("--as"));
-            const std::string name = ClassExchange::importClass(
-                db, pos[1], args.has("--replace") ? ImportPolicy::Replace : ImportPolicy::FailIfExists,
-                as);
+            // The whole file, its model included, is validated before the database is opened:
+            // a refused import creates no database.
+            PartClassRecord record = ClassExchange::readClassFile(pos[1], checkModel);
+            if (as) {
+                validateName(*as, "--as");
+                record.name = *as;  // the database renames the model with it
+            }
+            ModelDatabase db = openDatabase(db_path, OpenMode::CreateIfMissing);
+            db.writeClass(record, args.has("--replace") ? IfExists::Replace : IfExists::Fail);
+            const std::string name = record.name;
             std::cout << "imported class '" << name << "' from " << pos[1] << "\n";
             return 0;
         }

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -67,6 +66,14 @@ int runRender(const CommandLine& args) {
         throw UsageError("--out " + out + ": write a lossless image (.png, .pgm or .tif)");
     const std::string truth_path = args.valueOr("--truth", "");
     if (args.has("--truth") && truth_path.empty()) throw UsageError("option --truth is empty");
+    // Nothing is written when an output would land on an input or on the other output.
+    requireNotDirectory(out, "--out");
+    requireDistinctFiles(out, "--out", scene_path, "--scene");
+    if (!truth_path.empty()) {
+        requireNotDirectory(truth_path, "--truth");
+        requireDistinctFiles(truth_path, "--truth", scene_path, "--scene");
+        requireDistinctFiles(truth_path, "--truth", out, "--out");
+    }
     SceneFile file;
     try {
         file = SceneFile::load(scene_path);
@@ -110,13 +117,18 @@ int runRender(const CommandLine& args) {
             std::remove(tmp.c_str());
             throw UsageError("cannot write truth " + truth_path);
         }
-        renameOver(ttmp, truth_path);
+        try {
+            renameOver(ttmp, truth_path);
+        } catch (const UsageError&) {
+            std::remove(tmp.c_str());  // no temporary image left behind either
+            throw;
+        }
     }
     renameOver(tmp, out);
     size_t in_view = 0;
     for (const PartTruth& p : result.parts) in_view += p.in_view ? 1 : 0;
-    std::cout << "rendered " << out << ": " << result.image.cols << "x" << result.image.rows
-              << ", " << result.parts.size() << " part(s), " << in_view << " in view, seed "
+    std::cout << "rendered " << out << ": " << result.image.cols << "x" << result.image.rows << ", "
+              << result.parts.size() << " part(s), " << in_view << " in view, seed "
               << file.render.seed << "\n";
     return 0;
 }

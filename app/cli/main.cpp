@@ -2,12 +2,23 @@
 // own file (see CommandLine.h). Exit status: 0 success, 2 bad input, 1 any other failure.
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/CommandLine.h"
+#include "store/StoreError.h"
 
 using namespace visguide::cli;
 
 namespace {
+
+// Messages are one line on stderr, whatever a library put in them.
+std::string oneLine(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+}
+
 void printHelp(std::ostream& os) {
     os << "usage: visguide <command> [options]\n\ncommands:\n";
     for (const auto& [name, command] : commandRegistry()) os << "  " << command.usage << "\n";
@@ -33,10 +44,16 @@ int main(int argc, char** argv) {
         const CommandLine args(argc - 2, argv + 2, it->second.switches);
         return it->second.run(args);
     } catch (const UsageError& e) {
-        std::cerr << "visguide " << name << ": " << e.what() << "\n";
+        std::cerr << "visguide " << name << ": " << oneLine(e.what()) << "\n";
+        return 2;
+    } catch (const visguide::StoreError& e) {
+        // The model database's path or content is at fault (a damaged, locked or foreign file,
+        // a row that fails validation): bad input, as every command reports its other store
+        // errors.
+        std::cerr << "visguide " << name << ": " << oneLine(e.what()) << "\n";
         return 2;
     } catch (const std::exception& e) {
-        std::cerr << "visguide " << name << ": " << e.what() << "\n";
+        std::cerr << "visguide " << name << ": " << oneLine(e.what()) << "\n";
         return 1;
     }
 }
