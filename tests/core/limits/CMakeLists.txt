@@ -1,0 +1,1 @@
+visguide_add_test(TextInputTest SOURCES TextInputTest.cpp LIBS visguide::limits LABELS limits)
