@@ -389,14 +389,14 @@ namespace {
     throw std::runtime_error("ShapeModel::fromJson: " + what);
 }
 
-// A flat array of numbers, each finite and within +-limit (so that it is a float as well).
-std::vector<float> finiteFloats(const nlohmann::json& a, const std::string& what, double limit,
-                                std::size_t max_count) {
+// A flat array of numbers, each finite and within +-limit (so that a float holds it as well).
+std::vector<double> finiteNumbers(const nlohmann::json& a, const std::string& what, double limit,
+                                  std::size_t max_count) {
     if (!a.is_array()) badModel(what + " is not an array (found " + a.type_name() + ")");
     if (a.size() > max_count)
         badModel(what + " has " + std::to_string(a.size()) + " numbers, more than the limit of " +
                  std::to_string(max_count));
-    std::vector<float> out;
+    std::vector<double> out;
     out.reserve(a.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
         if (!a[i].is_number())
@@ -406,7 +406,7 @@ std::vector<float> finiteFloats(const nlohmann::json& a, const std::string& what
         if (!std::isfinite(v) || std::abs(v) > limit)
             badModel(what + "[" + std::to_string(i) + "] = " + num(v) +
                      " is not a finite number within +-" + num(limit));
-        out.push_back(static_cast<float>(v));
+        out.push_back(v);
     }
     return out;
 }
@@ -479,8 +479,8 @@ ShapeModel ShapeModel::fromJson(const std::string& text) {
     // Optional: models written before it was stored refine as they did then.
     if (j.contains("part_contrast"))
         m.part_contrast_ = finiteIn(j.at("part_contrast"), "part_contrast", 0, 1e3);
-    const std::vector<float> o =
-        finiteFloats(need("trained_origin"), "\"trained_origin\"", L::kMaxImageSide, 2);
+    const std::vector<double> o =
+        finiteNumbers(need("trained_origin"), "\"trained_origin\"", L::kMaxImageSide, 2);
     if (o.size() != 2)
         badModel("\"trained_origin\" has " + std::to_string(o.size()) + " numbers, expected 2");
     m.trained_uv_C_ = {o[0], o[1]};
@@ -495,7 +495,8 @@ ShapeModel ShapeModel::fromJson(const std::string& text) {
                  " pyramid levels, more than the limit of " + std::to_string(L::kMaxModelLevels));
     for (std::size_t l = 0; l < levels.size(); ++l) {
         const std::string what = "\"levels\"[" + std::to_string(l) + "]";
-        const auto flat = finiteFloats(levels[l], what, 2 * r + 16, 4 * L::kMaxModelPointsPerLevel);
+        const auto flat =
+            finiteNumbers(levels[l], what, 2 * r + 16, 4 * L::kMaxModelPointsPerLevel);
         if (flat.size() % 4 != 0 || flat.size() < 32)
             badModel(what + " has " + std::to_string(flat.size()) +
                      " numbers, expected a multiple of 4 and at least 32");
@@ -503,7 +504,8 @@ ShapeModel ShapeModel::fromJson(const std::string& text) {
         const double reach = r + 2.0 * (1 << l) + 1;
         ShapeModelLevel level;
         for (size_t i = 0; i < flat.size(); i += 4) {
-            const ModelPoint p{flat[i], flat[i + 1], flat[i + 2], flat[i + 3]};
+            const ModelPoint p{static_cast<float>(flat[i]), static_cast<float>(flat[i + 1]),
+                               static_cast<float>(flat[i + 2]), static_cast<float>(flat[i + 3])};
             if (std::hypot(p.x, p.y) > reach)
                 badModel(what + " point " + std::to_string(i / 4) + " (" + num(p.x) + ", " +
                          num(p.y) + ") lies outside the model radius " + num(r));
@@ -516,14 +518,14 @@ ShapeModel ShapeModel::fromJson(const std::string& text) {
     }
     for (const char* key : {"interior", "holes"}) {
         const std::string what = std::string("\"") + key + "\"";
-        const auto flat = finiteFloats(need(key), what, 2 * r + 16, 2 * L::kMaxModelSamples);
+        const auto flat = finiteNumbers(need(key), what, 2 * r + 16, 2 * L::kMaxModelSamples);
         if (flat.size() % 2 != 0) badModel(what + " has an odd count of numbers");
         auto& dst = std::string(key) == "interior" ? m.interior_ : m.holes_;
         for (size_t i = 0; i < flat.size(); i += 2) {
             if (std::hypot(flat[i], flat[i + 1]) > r + 1)
                 badModel(what + " sample " + std::to_string(i / 2) + " (" + num(flat[i]) + ", " +
                          num(flat[i + 1]) + ") lies outside the model radius " + num(r));
-            dst.emplace_back(flat[i], flat[i + 1]);
+            dst.emplace_back(static_cast<float>(flat[i]), static_cast<float>(flat[i + 1]));
         }
     }
     return m;
