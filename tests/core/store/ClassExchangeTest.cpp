@@ -161,6 +161,13 @@ class ClassExchangeTest : public QObject {
                                         << "grips[0].fingers is missing";
         QTest::newRow("no fingers")
             << with([](json& d) { d["grips"][0]["fingers"] = json::array(); }) << "no fingers";
+        QTest::newRow("one finger (issue 12)")
+            << with([](json& d) { d["grips"][0]["fingers"].erase(1); }) << "has 1 fingers";
+        QTest::newRow("three fingers (issue 12)") << with([](json& d) {
+            d["grips"][1]["fingers"].push_back(d["grips"][1]["fingers"][0]);
+        }) << "has 3 fingers";
+        QTest::newRow("nested 100000 deep (issue 12)")
+            << QByteArray(100000, '[') + QByteArray(100000, ']') << "nests 100000 levels deep";
         QTest::newRow("finger width text")
             << with([](json& d) { d["grips"][1]["fingers"][1]["width_mm"] = "4"; })
             << "grips[1].fingers[1].width_mm is not a number (found string)";
@@ -204,6 +211,32 @@ class ClassExchangeTest : public QObject {
             QVERIFY(sameGrips(db.loadClass("COIN")->grips, makeClass("COIN", 3, 40).grips));
         }
         QCOMPARE(storetest::readAll(QString::fromStdString(dbPath)), dbBefore);
+    }
+
+    void readClassFile_modelTheCheckRefuses_isRefusedNamingTheModel_issue12() {
+        const std::string path = file("checked.json");
+        storetest::writeAll(QString::fromStdString(path), goodDocumentText());
+        const auto refuse = [](const std::string&) { throw std::runtime_error("radius too big"); };
+        VERIFY_STORE_ERROR(ClassExchange::readClassFile(path, refuse),
+                           "\"model\" is not a usable recognition model: radius too big");
+        ModelDatabase db = ModelDatabase::open(file("checked.db"), OpenMode::CreateIfMissing);
+        VERIFY_STORE_ERROR(
+            ClassExchange::importClass(db, path, ImportPolicy::Replace, std::nullopt, refuse),
+            "radius too big");
+        QVERIFY(db.classNames().empty());
+        QCOMPARE(ClassExchange::readClassFile(path, [](const std::string&) {}).name,
+                 std::string("COIN"));
+    }
+
+    void import_underNewName_renamesTheModel_issue12() {
+        json doc = goodDocument();
+        doc["model"] = {{"format", "visguide.shape_model"}, {"name", "COIN"}};
+        const std::string path = file("named.json");
+        storetest::writeAll(QString::fromStdString(path), QByteArray::fromStdString(doc.dump()));
+        ModelDatabase db = ModelDatabase::open(file("named.db"), OpenMode::CreateIfMissing);
+        ClassExchange::importClass(db, path, ImportPolicy::FailIfExists, std::string("COIN_B"));
+        QCOMPARE(json::parse(db.loadClass("COIN_B")->model_json)["name"].get<std::string>(),
+                 std::string("COIN_B"));
     }
 
     void import_missingFile_saysSo() {

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <QtTest>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "StoreTestData.h"
@@ -253,6 +254,45 @@ class ModelDatabaseTest : public QObject {
         VERIFY_STORE_ERROR(db.renameClass("COIN2", "TE"), "already has a class 'TE'");
         VERIFY_STORE_ERROR(db.renameClass("COIN2", ""), "new class name is empty");
         QCOMPARE(db.classNames(), (std::vector<std::string>{"COIN2", "TE"}));
+    }
+
+    void rename_writesTheNewNameIntoTheModel_issue12() {
+        // The finder reports instances under the model's own name and the planner finds the
+        // grips by it: a renamed class whose model kept the old name lost its grips.
+        const QString path = file("rename-model.db");
+        ModelDatabase db = ModelDatabase::open(path.toStdString(), OpenMode::CreateIfMissing);
+        PartClassRecord lig = makeClass("LIG", 1);
+        lig.model_json = "{\"format\":\"visguide.shape_model\",\"name\":\"LIG\",\"radius_px\":5}";
+        db.saveClass(lig);
+        db.renameClass("LIG", "LIG_B");
+        const auto back = nlohmann::json::parse(db.loadClass("LIG_B")->model_json);
+        QCOMPARE(back["name"].get<std::string>(), std::string("LIG_B"));
+        QCOMPARE(back["radius_px"].get<int>(), 5);
+        // Saved under a name its model does not carry (an import --as): the same.
+        lig.name = "LIG_C";
+        db.saveClass(lig);
+        QCOMPARE(
+            nlohmann::json::parse(db.loadClass("LIG_C")->model_json)["name"].get<std::string>(),
+            std::string("LIG_C"));
+    }
+
+    void load_gripValueStoredAsTextOrOneFinger_isRefusedNotReadAsZero_issue12() {
+        const QString path = file("text-values.db");
+        {
+            ModelDatabase db = ModelDatabase::open(path.toStdString(), OpenMode::CreateIfMissing);
+            db.saveClass(makeClass("TE", 2));
+            db.saveClass(makeClass("LA", 1));
+        }
+        rawExec(path,
+                "UPDATE grips SET x_off = 'abc' WHERE position = 2 AND class_id = "
+                "(SELECT id FROM classes WHERE name = 'TE')");
+        rawExec(path,
+                "UPDATE grips SET fingers = '[{\"width_mm\":4,\"height_mm\":8}]' WHERE "
+                "class_id = (SELECT id FROM classes WHERE name = 'LA')");
+        const ModelDatabase db = ModelDatabase::open(path.toStdString(), OpenMode::ReadOnly);
+        VERIFY_STORE_ERROR(db.loadClass("TE"), "class 'TE' grip 2: x_off is stored as text");
+        VERIFY_STORE_ERROR(db.loadClass("LA"), "class 'LA' grip 1: has 1 fingers");
+        VERIFY_STORE_ERROR(db.loadAll(), "class 'LA' grip 1");  // the first class, by name
     }
 
     void remove_cascadesToGrips() {

@@ -125,6 +125,49 @@ class StoreCrashSafetyTest : public QObject {
         QCOMPARE(QFileInfo(path).size(), bytesBefore.size());
     }
 
+    void crash_thenReadOnlyOpen_rollsTheJournalBackNotDamaged_issue12() {
+        // A reader (models list, locate) used to find the hot journal it cannot roll back and
+        // call the file damaged until some writer came by. It now rolls it back itself.
+        const QString path = file("crash3.db");
+        const auto before = seed(path);
+        const QByteArray bytesBefore = storetest::readAll(path);
+        const int code = runChild(path, [](ModelDatabase& db) {
+            db.setWriteStepHook([](const char* step) {
+                if (std::strcmp(step, "classes.upsert") == 0) ::_exit(42);
+            });
+            PartClassRecord big = makeClass("COIN", 0);
+            big.model_json = "{\"big\":\"" + std::string(16 << 20, 'x') + "\"}";
+            db.saveClass(big);
+        });
+        QCOMPARE(code, 42);
+        QVERIFY(QFile::exists(path + "-journal"));
+        {
+            const ModelDatabase db = ModelDatabase::open(path.toStdString(), OpenMode::ReadOnly);
+            QVERIFY(sameClasses(db.loadAll(), before));
+        }
+        QVERIFY(!QFile::exists(path + "-journal"));
+        QCOMPARE(storetest::readAll(path), bytesBefore);
+    }
+
+    void lockHeld_isReportedBusyNotDamaged_issue12() {
+        const QString path = file("locked.db");
+        seed(path);
+        sqlite3* holder = nullptr;
+        QCOMPARE(sqlite3_open_v2(qPrintable(path), &holder, SQLITE_OPEN_READWRITE, nullptr),
+                 SQLITE_OK);
+        QCOMPARE(sqlite3_exec(holder, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+        try {
+            ModelDatabase::open(path.toStdString(), OpenMode::ReadOnly);  // waits 5 s
+            QFAIL("opened a database another connection holds exclusively");
+        } catch (const StoreBusyError& e) {
+            QVERIFY2(QString(e.what()).contains("is locked (busy)"), e.what());
+            QVERIFY2(!QString(e.what()).contains("damaged"), e.what());
+        }
+        sqlite3_exec(holder, "ROLLBACK", nullptr, nullptr, nullptr);
+        sqlite3_close(holder);
+        ModelDatabase::open(path.toStdString(), OpenMode::ReadOnly);  // free again
+    }
+
     void failure_thrownHalfway_rollsBackAndDatabaseStaysUsable() {
         const QString path = file("fail1.db");
         const auto before = seed(path);
