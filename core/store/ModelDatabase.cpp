@@ -69,6 +69,33 @@ std::string withModelName(const std::string& model_json, const std::string& name
     return model.dump();
 }
 
+// A writer killed late in its commit leaves a hot journal; a read-only connection cannot roll it
+// back and SQLite then refuses every read. When the file is a VisGuide database (its header's
+// application_id) and this process may write it, one read on a read-write connection rolls the
+// journal back, as the next writer would have: the file is then exactly as before the write.
+// (A journal that belongs to a live writer is not hot; SQLite then only waits for, or reads
+// past, the writer.)
+void recoverHotJournal(const std::string& path) {
+    struct stat journal {};
+    if (::stat((path + "-journal").c_str(), &journal) != 0 || journal.st_size == 0) return;
+    if (::access(path.c_str(), W_OK) != 0) return;
+    unsigned char h[72] = {};
+    std::ifstream in(path, std::ios::binary);
+    if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return;
+    const std::uint32_t appId = (std::uint32_t(h[68]) << 24) | (std::uint32_t(h[69]) << 16) |
+                                (std::uint32_t(h[70]) << 8) | std::uint32_t(h[71]);
+    if (appId != static_cast<std::uint32_t>(ModelDatabase::kApplicationId)) return;
+    SqliteConnection rw(path, SQLITE_OPEN_READWRITE);
+    sqlite3_busy_timeout(rw.handle(), 5000);
+    try {
+        rw.queryInt("SELECT count(*) FROM sqlite_master");
+    } catch (const StoreBusyError&) {
+        throw;
+    } catch (const StoreError&) {
+        // Left to the read-only open, which says what is wrong.
+    }
+}
+
 std::string classWhere(const std::string& className, std::size_t number) {
     return "class '" + className + "' grip " + std::to_string(number);
 }
@@ -95,6 +122,7 @@ ModelDatabase ModelDatabase::open(const std::string& path, OpenMode mode) {
         fresh = true;
     } else {
         checkSqliteHeader(path, st.st_size);
+        if (mode == OpenMode::ReadOnly) recoverHotJournal(path);
     }
     const bool readOnly =
         mode == OpenMode::ReadOnly || (exists && ::access(path.c_str(), W_OK) != 0);

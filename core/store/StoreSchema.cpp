@@ -1,5 +1,6 @@
 #include "store/StoreSchema.h"
 
+#include <sqlite3.h>
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -117,6 +118,10 @@ int StoreSchema::check(SqliteConnection& db) {
     } catch (const StoreBusyError&) {
         throw;  // locked by another process: nothing is wrong with the file
     } catch (const StoreError& e) {
+        if (sqlite3_extended_errcode(db.handle()) == SQLITE_READONLY_ROLLBACK)
+            throw StoreError("database '" + path +
+                             "' has a hot journal (a write was interrupted) that this read-only "
+                             "open cannot roll back: open it once with write access to recover it");
         throw StoreError("'" + path + "' is a damaged SQLite database (" + e.what() + ")");
     }
 
