@@ -76,7 +76,11 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     if (yaml.find_first_not_of(" \t\r\n") == std::string::npos)
         throw std::runtime_error(source + ": is empty, not a calibration YAML");
     // OpenCV's YAML parser recurses once per level: a deep text would overflow the stack.
-    requireYamlNesting(yaml, source);
+    try {
+        requireYamlNesting(yaml, source);
+    } catch (const InputLimitError& e) {
+        throw std::runtime_error(e.what());  // load's errors are runtime_errors
+    }
     cv::FileStorage fs;
     try {
         fs.open(yaml,
@@ -294,7 +298,13 @@ Calibration Calibration::load(const std::string& path) {
     if (fs::is_directory(path, ec))
         throw std::runtime_error("calibration file '" + path + "': is a directory");
     const std::string what = "calibration file '" + path + "'";
-    return parse(readTextFileBounded(path, what), what);
+    std::string text;
+    try {
+        text = readTextFileBounded(path, what);
+    } catch (const InputLimitError& e) {
+        throw std::runtime_error(e.what());
+    }
+    return parse(text, what);
 }
 
 }  // namespace visguide

@@ -1,17 +1,18 @@
 // Fitting the camera-robot calibration (to.cam[cam]) from point pairs: known maps recovered with
 // and without noise, residuals, and every degenerate input rejected with a clear message.
 #include <QtTest>
-
 #include <cmath>
 #include <random>
 
 #include "calib/Calibration.h"
 #include "calib/CalibrationFit.h"
+#include "calib/CalibrationPairsCsv.h"
 
 using visguide::Calibration;
 using visguide::CalibrationFit;
 using visguide::CalibrationModel;
 using visguide::CalibrationPair;
+using visguide::CalibrationPairsCsv;
 
 Q_DECLARE_METATYPE(CalibrationModel)
 Q_DECLARE_METATYPE(Eigen::Matrix3d)
@@ -34,7 +35,8 @@ Eigen::Matrix3d similarity(double s, double deg, bool mirror, double tx, double 
 std::vector<Eigen::Vector2d> pixelGrid(int n = 5) {
     std::vector<Eigen::Vector2d> uvs;
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) uvs.emplace_back(40 + 1200.0 * i / (n - 1), 30 + 960.0 * j / (n - 1));
+        for (int j = 0; j < n; ++j)
+            uvs.emplace_back(40 + 1200.0 * i / (n - 1), 30 + 960.0 * j / (n - 1));
     uvs.emplace_back(333.3, 512.7);
     uvs.emplace_back(901.1, 211.9);
     return uvs;
@@ -89,25 +91,26 @@ void expectInvalid(const std::vector<CalibrationPair>& pairs, CalibrationModel m
 class CalibrationFitTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void fit_recoversKnownMapExactly_data() {
         QTest::addColumn<CalibrationModel>("model");
         QTest::addColumn<Eigen::Matrix3d>("H_true");
         QTest::addColumn<bool>("reflected");
-        QTest::newRow("similarity, mirrored, yaw 0") << CalibrationModel::Similarity
-                                                     << similarity(0.25, 0, true, 290, 128) << true;
-        QTest::newRow("similarity, mirrored, yaw 37") << CalibrationModel::Similarity
-                                                      << similarity(0.3, 37, true, 100, -50) << true;
-        QTest::newRow("similarity, upright, yaw -120") << CalibrationModel::Similarity
-                                                       << similarity(0.2, -120, false, 500, 20) << false;
-        QTest::newRow("similarity, upright, yaw 180") << CalibrationModel::Similarity
-                                                      << similarity(1.5, 180, false, 0, 0) << false;
-        QTest::newRow("affine of a similarity") << CalibrationModel::Affine
-                                                << similarity(0.25, 10, true, 290, 128) << true;
+        QTest::newRow("similarity, mirrored, yaw 0")
+            << CalibrationModel::Similarity << similarity(0.25, 0, true, 290, 128) << true;
+        QTest::newRow("similarity, mirrored, yaw 37")
+            << CalibrationModel::Similarity << similarity(0.3, 37, true, 100, -50) << true;
+        QTest::newRow("similarity, upright, yaw -120")
+            << CalibrationModel::Similarity << similarity(0.2, -120, false, 500, 20) << false;
+        QTest::newRow("similarity, upright, yaw 180")
+            << CalibrationModel::Similarity << similarity(1.5, 180, false, 0, 0) << false;
+        QTest::newRow("affine of a similarity")
+            << CalibrationModel::Affine << similarity(0.25, 10, true, 290, 128) << true;
         QTest::newRow("affine, sheared") << CalibrationModel::Affine << affineTruth() << true;
-        QTest::newRow("homography, tilted camera") << CalibrationModel::Homography
-                                                   << homographyTruth() << true;
-        QTest::newRow("homography of an affine") << CalibrationModel::Homography << affineTruth() << true;
+        QTest::newRow("homography, tilted camera")
+            << CalibrationModel::Homography << homographyTruth() << true;
+        QTest::newRow("homography of an affine")
+            << CalibrationModel::Homography << affineTruth() << true;
     }
     void fit_recoversKnownMapExactly() {
         QFETCH(CalibrationModel, model);
@@ -115,7 +118,8 @@ private slots:
         QFETCH(bool, reflected);
         const Calibration cal = CalibrationFit::fit(pairsFrom(H_true), model);
         QCOMPARE(cal.model, model);
-        QVERIFY2(maxMapError(cal, H_true) < 1e-9, qPrintable(QString::number(maxMapError(cal, H_true))));
+        QVERIFY2(maxMapError(cal, H_true) < 1e-9,
+                 qPrintable(QString::number(maxMapError(cal, H_true))));
         QVERIFY2(cal.rms_mm < 1e-9, qPrintable(QString::number(cal.rms_mm)));
         QCOMPARE(cal.residuals_mm.size(), pixelGrid().size());
         QCOMPARE(cal.reflected(), reflected);
@@ -125,10 +129,10 @@ private slots:
         QTest::addColumn<CalibrationModel>("model");
         QTest::addColumn<Eigen::Matrix3d>("H_true");
         QTest::addColumn<int>("params");
-        QTest::newRow("similarity mirrored") << CalibrationModel::Similarity
-                                             << similarity(0.25, 25, true, 290, 128) << 4;
-        QTest::newRow("similarity upright") << CalibrationModel::Similarity
-                                            << similarity(0.25, -60, false, 290, 128) << 4;
+        QTest::newRow("similarity mirrored")
+            << CalibrationModel::Similarity << similarity(0.25, 25, true, 290, 128) << 4;
+        QTest::newRow("similarity upright")
+            << CalibrationModel::Similarity << similarity(0.25, -60, false, 290, 128) << 4;
         QTest::newRow("affine") << CalibrationModel::Affine << affineTruth() << 6;
         QTest::newRow("homography") << CalibrationModel::Homography << homographyTruth() << 8;
     }
@@ -175,7 +179,8 @@ private slots:
     void fitSimilarity_mirroredData_choosesReflection() {
         // An upright similarity fitted to mirrored data would leave residuals of the field's
         // size; the reflected candidate must win and fit exactly.
-        const Eigen::Matrix3d H = CalibrationFit::fitSimilarity(pairsFrom(similarity(0.25, 90, true, 0, 0)));
+        const Eigen::Matrix3d H =
+            CalibrationFit::fitSimilarity(pairsFrom(similarity(0.25, 90, true, 0, 0)));
         QVERIFY((H.topLeftCorner<2, 2>().determinant() < 0));
         QVERIFY((H - similarity(0.25, 90, true, 0, 0)).norm() < 1e-10);
     }
@@ -199,8 +204,9 @@ private slots:
         QFETCH(CalibrationModel, model);
         QFETCH(int, count);
         const Eigen::Matrix3d H = model == CalibrationModel::Homography ? homographyTruth()
-                                  : model == CalibrationModel::Affine  ? affineTruth()
-                                                                       : similarity(0.25, 20, true, 290, 128);
+                                  : model == CalibrationModel::Affine
+                                      ? affineTruth()
+                                      : similarity(0.25, 20, true, 290, 128);
         const std::vector<Eigen::Vector2d> uvs = {{0, 0}, {1279, 0}, {0, 1023}, {1279, 1023}};
         std::vector<CalibrationPair> pairs;
         for (int i = 0; i < count; ++i)
@@ -209,22 +215,97 @@ private slots:
         QVERIFY(maxMapError(cal, H) < 1e-6);
     }
 
+    void fit_duplicateAmongManyPairs_isFoundWithoutComparingAllPairs_issue12() {
+        // 100000 pairs took the pairwise check minutes (200000 over 60 s in the issue); the grid
+        // check finds the one repeated pixel among them and names both pairs.
+        const Eigen::Matrix3d H = similarity(0.25, 20, true, 290, 128);
+        std::vector<CalibrationPair> pairs;
+        for (int i = 0; i < 100000; ++i) {
+            const Eigen::Vector2d uv(std::fmod(i * 12.9898, 1280.0),
+                                     std::fmod(i * 7.233, 1024.0) + 1e-4 * i);
+            pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
+        }
+        const Calibration ok = CalibrationFit::fit(pairs, CalibrationModel::Similarity);
+        QVERIFY(maxMapError(ok, H) < 1e-6);
+        pairs[77777] = pairs[1234];
+        try {
+            CalibrationFit::fit(pairs, CalibrationModel::Similarity);
+            QFAIL("duplicate not found");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("pairs 1235 and 77778 have the same pixel"),
+                     e.what());
+        }
+    }
+
+    void fit_overThePairLimitOrImageLimit_isRefused_issue12() {
+        const Eigen::Matrix3d H = similarity(0.25, 20, true, 290, 128);
+        std::vector<CalibrationPair> pairs;
+        for (const Eigen::Vector2d uv :
+             {Eigen::Vector2d(0, 0), Eigen::Vector2d(1279, 0), Eigen::Vector2d(0, 1023)})
+            pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
+        QVERIFY_EXCEPTION_THROWN(
+            CalibrationFit::fit(pairs, CalibrationModel::Similarity, 0, 20000, 20000),
+            std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(
+            CalibrationFit::fit(pairs, CalibrationModel::Similarity, 0, 200000, 10),
+            std::invalid_argument);
+        CalibrationFit::fit(pairs, CalibrationModel::Similarity, 0, 10000,
+                            10000);  // 100 MP: the limit
+        std::vector<CalibrationPair> many(100001, pairs[0]);
+        try {
+            CalibrationFit::fit(many, CalibrationModel::Similarity);
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("100001 pairs, more than the limit of 100000"),
+                     e.what());
+        }
+    }
+
+    void pairsFile_devZeroAndTooManyLines_areRefused_issue12() {
+        try {
+            CalibrationPairsCsv::read("/dev/zero");
+            QFAIL("read /dev/zero");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("larger than the limit of 64 MiB"), e.what());
+        }
+        std::string text = "u,v,x,y\n";
+        for (int i = 0; i <= 100000; ++i) text += std::to_string(i) + ",1,2,3\n";
+        try {
+            CalibrationPairsCsv::parse(text, "many.csv");
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("many.csv line 100002: more than 100000 pairs"),
+                     e.what());
+        }
+    }
+
     void fit_rejectsDegenerateInput_data() {
         QTest::addColumn<int>("which");
         QTest::addColumn<CalibrationModel>("model");
         QTest::addColumn<QString>("fragment");
-        QTest::newRow("2 pairs for a similarity") << 0 << CalibrationModel::Similarity << "at least 3 point pairs, got 2";
-        QTest::newRow("2 pairs for an affine") << 0 << CalibrationModel::Affine << "at least 3 point pairs, got 2";
-        QTest::newRow("3 pairs for a homography") << 1 << CalibrationModel::Homography << "at least 4 point pairs, got 3";
+        QTest::newRow("2 pairs for a similarity")
+            << 0 << CalibrationModel::Similarity << "at least 3 point pairs, got 2";
+        QTest::newRow("2 pairs for an affine")
+            << 0 << CalibrationModel::Affine << "at least 3 point pairs, got 2";
+        QTest::newRow("3 pairs for a homography")
+            << 1 << CalibrationModel::Homography << "at least 4 point pairs, got 3";
         QTest::newRow("no pairs") << 2 << CalibrationModel::Similarity << "got 0";
-        QTest::newRow("collinear pixels") << 3 << CalibrationModel::Similarity << "pixels are collinear";
-        QTest::newRow("collinear base points") << 4 << CalibrationModel::Affine << "base points are collinear";
-        QTest::newRow("nearly collinear pixels") << 5 << CalibrationModel::Similarity << "below 0.001";
-        QTest::newRow("duplicate pixel") << 6 << CalibrationModel::Similarity << "pairs 2 and 4 have the same pixel";
-        QTest::newRow("duplicate base point") << 7 << CalibrationModel::Affine << "pairs 1 and 3 have the same base point";
-        QTest::newRow("NaN pixel") << 8 << CalibrationModel::Similarity << "pair 2 has a non-finite number";
-        QTest::newRow("infinite base") << 9 << CalibrationModel::Homography << "pair 1 has a non-finite number";
-        QTest::newRow("homography, 3 of 4 collinear") << 10 << CalibrationModel::Homography << "no three collinear pixels";
+        QTest::newRow("collinear pixels")
+            << 3 << CalibrationModel::Similarity << "pixels are collinear";
+        QTest::newRow("collinear base points")
+            << 4 << CalibrationModel::Affine << "base points are collinear";
+        QTest::newRow("nearly collinear pixels")
+            << 5 << CalibrationModel::Similarity << "below 0.001";
+        QTest::newRow("duplicate pixel")
+            << 6 << CalibrationModel::Similarity << "pairs 2 and 4 have the same pixel";
+        QTest::newRow("duplicate base point")
+            << 7 << CalibrationModel::Affine << "pairs 1 and 3 have the same base point";
+        QTest::newRow("NaN pixel")
+            << 8 << CalibrationModel::Similarity << "pair 2 has a non-finite number";
+        QTest::newRow("infinite base")
+            << 9 << CalibrationModel::Homography << "pair 1 has a non-finite number";
+        QTest::newRow("homography, 3 of 4 collinear")
+            << 10 << CalibrationModel::Homography << "no three collinear pixels";
     }
     void fit_rejectsDegenerateInput() {
         QFETCH(int, which);
@@ -238,16 +319,28 @@ private slots:
         };
         std::vector<CalibrationPair> pairs;
         switch (which) {
-            case 0: pairs = make({{0, 0}, {100, 0}}); break;
-            case 1: pairs = make({{0, 0}, {100, 0}, {0, 100}}); break;
-            case 2: break;
-            case 3: pairs = make({{0, 0}, {100, 100}, {200, 200}, {300, 300}}); break;
+            case 0:
+                pairs = make({{0, 0}, {100, 0}});
+                break;
+            case 1:
+                pairs = make({{0, 0}, {100, 0}, {0, 100}});
+                break;
+            case 2:
+                break;
+            case 3:
+                pairs = make({{0, 0}, {100, 100}, {200, 200}, {300, 300}});
+                break;
             case 4:
                 pairs = make({{0, 0}, {100, 0}, {0, 100}});
-                for (auto& p : pairs) p.xy = Eigen::Vector2d(p.uv.x() + 2 * p.uv.y(), 2 * (p.uv.x() + 2 * p.uv.y()));
+                for (auto& p : pairs)
+                    p.xy = Eigen::Vector2d(p.uv.x() + 2 * p.uv.y(), 2 * (p.uv.x() + 2 * p.uv.y()));
                 break;
-            case 5: pairs = make({{0, 0}, {500, 0.1}, {1000, 0}, {250, 0.05}}); break;
-            case 6: pairs = make({{0, 0}, {100, 0}, {0, 100}, {100, 0}}); break;
+            case 5:
+                pairs = make({{0, 0}, {500, 0.1}, {1000, 0}, {250, 0.05}});
+                break;
+            case 6:
+                pairs = make({{0, 0}, {100, 0}, {0, 100}, {100, 0}});
+                break;
             case 7:
                 pairs = make({{0, 0}, {100, 0}, {0, 100}});
                 pairs[2].xy = pairs[0].xy;
@@ -260,15 +353,19 @@ private slots:
                 pairs = make({{0, 0}, {100, 0}, {0, 100}, {100, 100}});
                 pairs[0].xy.y() = INFINITY;
                 break;
-            case 10: pairs = make({{0, 0}, {100, 0}, {200, 0}, {0, 100}}); break;
+            case 10:
+                pairs = make({{0, 0}, {100, 0}, {200, 0}, {0, 100}});
+                break;
         }
         expectInvalid(pairs, model, fragment);
     }
 
     void modelNames_roundTrip() {
-        for (auto m : {CalibrationModel::Similarity, CalibrationModel::Affine, CalibrationModel::Homography})
+        for (auto m :
+             {CalibrationModel::Similarity, CalibrationModel::Affine, CalibrationModel::Homography})
             QCOMPARE(visguide::calibrationModelFromString(visguide::calibrationModelName(m)), m);
-        QVERIFY_EXCEPTION_THROWN(visguide::calibrationModelFromString("projective"), std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(visguide::calibrationModelFromString("projective"),
+                                 std::invalid_argument);
     }
 };
 

@@ -1,7 +1,6 @@
 // The Calibration object: the vision frame vis and to.cam = X_base_vis derived from the fitted
 // map, pixel <-> vis <-> base consistency, angle conversion, and the YAML file with its errors.
 #include <QtTest>
-
 #include <cmath>
 #include <fstream>
 
@@ -42,9 +41,11 @@ Calibration fitted() {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
             const Eigen::Vector2d uv(50 + 390.0 * i, 40 + 310.0 * j);
-            pairs.push_back({uv, (H * uv.homogeneous()).hnormalized() + Eigen::Vector2d(0.01 * i, -0.01 * j)});
+            pairs.push_back(
+                {uv, (H * uv.homogeneous()).hnormalized() + Eigen::Vector2d(0.01 * i, -0.01 * j)});
         }
-    Calibration cal = CalibrationFit::fit(pairs, CalibrationModel::Similarity, -12.5, 1280, 1024, "cam2");
+    Calibration cal =
+        CalibrationFit::fit(pairs, CalibrationModel::Similarity, -12.5, 1280, 1024, "cam2");
     return cal;
 }
 
@@ -69,7 +70,7 @@ std::string replaceLine(std::string yaml, const std::string& key, const std::str
 class CalibrationTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // Global rows: every test below that QFETCH_GLOBALs runs once per map.
     void initTestCase_data() {
         QTest::addColumn<Calibration>("cal");
@@ -78,11 +79,16 @@ private slots:
         affine << 0.251, 0.012, 290.0, -0.008, -0.247, 128.0, 0, 0, 1;
         Eigen::Matrix3d homography;
         homography << 0.25, 0.01, 290.0, 0.005, -0.25, 128.0, 2e-5, -1.5e-5, 1;
-        QTest::newRow("similarity mirrored yaw 0") << make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128)) << true;
-        QTest::newRow("similarity mirrored yaw 135") << make(CalibrationModel::Similarity, similarity(0.25, 135, true, -40, 300), 7.5) << true;
-        QTest::newRow("similarity upright yaw -90") << make(CalibrationModel::Similarity, similarity(0.4, -90, false, 10, 20), -3) << false;
+        QTest::newRow("similarity mirrored yaw 0")
+            << make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128)) << true;
+        QTest::newRow("similarity mirrored yaw 135")
+            << make(CalibrationModel::Similarity, similarity(0.25, 135, true, -40, 300), 7.5)
+            << true;
+        QTest::newRow("similarity upright yaw -90")
+            << make(CalibrationModel::Similarity, similarity(0.4, -90, false, 10, 20), -3) << false;
         QTest::newRow("affine mirrored") << make(CalibrationModel::Affine, affine, 2) << true;
-        QTest::newRow("homography mirrored") << make(CalibrationModel::Homography, homography) << true;
+        QTest::newRow("homography mirrored")
+            << make(CalibrationModel::Homography, homography) << true;
         QTest::newRow("fitted, table below base") << fitted() << true;
     }
 
@@ -136,16 +142,19 @@ private slots:
     void angles_mirroredCamera_turnTheOtherWay() {
         // yaw 0, mirrored: +u is +x_vis and +v is -y_vis, so an image angle (from +u towards
         // +v, clockwise on screen) is the negative vis angle (CCW).
-        const Calibration cal = make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128));
+        const Calibration cal =
+            make(CalibrationModel::Similarity, similarity(0.25, 0, true, 290, 128));
         QVERIFY(std::abs(cal.pixelAngleToVisDeg({10, 10}, 30) + 30) < 1e-12);
         QVERIFY(std::abs(cal.pixelAngleToVisDeg({10, 10}, 90) + 90) < 1e-12);
         QVERIFY(std::abs(cal.visAngleToPixelDeg({10, 10}, -45) - 45) < 1e-12);
-        const Calibration upright = make(CalibrationModel::Similarity, similarity(0.25, 0, false, 290, 128));
+        const Calibration upright =
+            make(CalibrationModel::Similarity, similarity(0.25, 0, false, 290, 128));
         QVERIFY(std::abs(upright.pixelAngleToVisDeg({10, 10}, 30) - 30) < 1e-12);
     }
 
     void mmPerPixel_isScaleAtCentre() {
-        const Calibration cal = make(CalibrationModel::Similarity, similarity(0.25, 33, true, 0, 0));
+        const Calibration cal =
+            make(CalibrationModel::Similarity, similarity(0.25, 33, true, 0, 0));
         QVERIFY(std::abs(cal.mmPerPixel() - 0.25) < 1e-12);
         QVERIFY(std::abs(fitted().mmPerPixel() - 0.25) < 1e-4);
     }
@@ -192,19 +201,47 @@ private slots:
         const std::string good = fitted().toYaml();
         auto q = [](const std::string& s) { return QString::fromStdString(s); };
         QTest::newRow("missing file") << QString() << "no such file";
-        QTest::newRow("empty file") << " \n" << "is empty";
-        QTest::newRow("not YAML") << "{{{ this is : not [ yaml" << "is not OpenCV FileStorage YAML";
-        QTest::newRow("YAML scalar") << "%YAML:1.0\n---\n42\n" << "is not OpenCV FileStorage YAML";
-        QTest::newRow("missing H_base_px") << q(replaceLine(good, "H_base_px", "H_other: !!opencv-matrix")) << "missing key 'H_base_px'";
-        QTest::newRow("missing model") << q(replaceLine(good, "model", "modl: similarity")) << "missing key 'model'";
-        QTest::newRow("unknown model") << q(replaceLine(good, "model", "model: projective")) << "unknown calibration model 'projective'";
-        QTest::newRow("missing table_z") << q(replaceLine(good, "table_z", "tablez: 0")) << "missing key 'table_z'";
-        QTest::newRow("table_z not a number") << q(replaceLine(good, "table_z", "table_z: high")) << "key 'table_z' is not a number";
-        QTest::newRow("table_z infinite") << q(replaceLine(good, "table_z", "table_z: .Inf")) << "key 'table_z' is not finite";
-        QTest::newRow("rms NaN") << q(replaceLine(good, "rms_mm", "rms_mm: .NaN")) << "key 'rms_mm' is not finite";
-        QTest::newRow("bad image width") << q(replaceLine(good, "image_width", "image_width: -5")) << "not a positive image size";
-        QTest::newRow("missing residuals") << q(replaceLine(good, "residuals_mm", "resid: [ 0.1,")) << "missing key 'residuals_mm'";
-        QTest::newRow("missing camera name") << q(replaceLine(good, "camera_name", "cam: x")) << "missing key 'camera_name'";
+        QTest::newRow("empty file") << " \n"
+                                    << "is empty";
+        QTest::newRow("not YAML") << "{{{ this is : not [ yaml"
+                                  << "is not OpenCV FileStorage YAML";
+        QTest::newRow("YAML scalar") << "%YAML:1.0\n---\n42\n"
+                                     << "is not OpenCV FileStorage YAML";
+        QTest::newRow("missing H_base_px")
+            << q(replaceLine(good, "H_base_px", "H_other: !!opencv-matrix"))
+            << "missing key 'H_base_px'";
+        QTest::newRow("missing model")
+            << q(replaceLine(good, "model", "modl: similarity")) << "missing key 'model'";
+        QTest::newRow("unknown model") << q(replaceLine(good, "model", "model: projective"))
+                                       << "unknown calibration model 'projective'";
+        QTest::newRow("missing table_z")
+            << q(replaceLine(good, "table_z", "tablez: 0")) << "missing key 'table_z'";
+        QTest::newRow("table_z not a number")
+            << q(replaceLine(good, "table_z", "table_z: high")) << "key 'table_z' is not a number";
+        QTest::newRow("table_z infinite")
+            << q(replaceLine(good, "table_z", "table_z: .Inf")) << "key 'table_z' is not finite";
+        QTest::newRow("rms NaN") << q(replaceLine(good, "rms_mm", "rms_mm: .NaN"))
+                                 << "key 'rms_mm' is not finite";
+        QTest::newRow("bad image width") << q(replaceLine(good, "image_width", "image_width: -5"))
+                                         << "not a positive image size";
+        QTest::newRow("missing residuals") << q(replaceLine(good, "residuals_mm", "resid: [ 0.1,"))
+                                           << "missing key 'residuals_mm'";
+        QTest::newRow("missing camera name")
+            << q(replaceLine(good, "camera_name", "cam: x")) << "missing key 'camera_name'";
+        // Issue 12: a 20000x20000 calibration made train and locate run for minutes at 12 GB; a
+        // deeply nested YAML overflowed OpenCV's recursive parser.
+        QTest::newRow("image over 100 MP")
+            << q(replaceLine(replaceLine(good, "image_width", "image_width: 20000"), "image_height",
+                             "image_height: 20000"))
+            << "image size 20000x20000 is over the limit of 100 megapixels";
+        QTest::newRow("image side over the limit")
+            << q(replaceLine(good, "image_width", "image_width: 1000000")) << "at most 100000";
+        QTest::newRow("flow nesting bomb")
+            << "%YAML:1.0\n---\na: " + QString(100000, '[') + QString(100000, ']') + "\n"
+            << "nests 100001 levels deep";
+        QTest::newRow("dash nesting bomb")
+            << "%YAML:1.0\n---\na:\n" + QString("- ").repeated(20000) + "1\n"
+            << "levels deep, more than the limit of 64";
     }
     void load_errorsNameFileAndProblem() {
         QFETCH(QString, content);
@@ -225,10 +262,15 @@ private slots:
     void load_matrixErrors_data() {
         QTest::addColumn<QString>("matrix");
         QTest::addColumn<QString>("fragment");
-        QTest::newRow("singular") << "[ 1., 2., 0., 2., 4., 0., 0., 0., 1. ]" << "singular";
-        QTest::newRow("non-finite") << "[ 1., 0., .NaN, 0., 1., 0., 0., 0., 1. ]" << "is not finite";
-        QTest::newRow("projective row in a similarity") << "[ 1., 0., 0., 0., 1., 0., 0.001, 0., 1. ]" << "must end in the row 0 0 1";
-        QTest::newRow("shear in a similarity") << "[ 1., 0.5, 0., 0., 1., 0., 0., 0., 1. ]" << "not a similarity";
+        QTest::newRow("singular") << "[ 1., 2., 0., 2., 4., 0., 0., 0., 1. ]"
+                                  << "singular";
+        QTest::newRow("non-finite") << "[ 1., 0., .NaN, 0., 1., 0., 0., 0., 1. ]"
+                                    << "is not finite";
+        QTest::newRow("projective row in a similarity")
+            << "[ 1., 0., 0., 0., 1., 0., 0.001, 0., 1. ]"
+            << "must end in the row 0 0 1";
+        QTest::newRow("shear in a similarity") << "[ 1., 0.5, 0., 0., 1., 0., 0., 0., 1. ]"
+                                               << "not a similarity";
     }
     void load_matrixErrors() {
         QFETCH(QString, matrix);
