@@ -103,6 +103,10 @@ SceneCamera parseCamera(const json& c, const std::string& source) {
     cam.yaw_deg = number(c, "yaw", cam.yaw_deg, source, "camera");
     cam.width = integer(c, "width", cam.width, 1, 20000, source, "camera");
     cam.height = integer(c, "height", cam.height, 1, 20000, source, "camera");
+    if (double(cam.width) * cam.height > limits::kMaxImageMegapixels * 1e6)
+        fail(source, "camera image " + std::to_string(cam.width) + "x" +
+                         std::to_string(cam.height) + " is over the limit of " +
+                         std::to_string(int(limits::kMaxImageMegapixels)) + " megapixels");
     if (!(cam.height_mm > 0)) fail(source, "camera.height_mm must be > 0");
     if (!(cam.mm_per_px > 0)) fail(source, "camera.mm_per_px must be > 0");
     return cam;

@@ -115,6 +115,13 @@ private slots:
                                     << "camera.mm_per_px must be > 0";
         QTest::newRow("missing cell") << R"({"cell": "nowhere.json"})"
                                       << "nowhere.json: no such file";
+        // Issue 12: the JSON library recursed on a nesting bomb; a 400 MP camera rendered for
+        // minutes.
+        QTest::newRow("nesting bomb")
+            << "{\"parts\": " + QString(100000, '[') + QString(100000, ']') + "}"
+            << "nests 100001 levels deep, more than the limit of 64";
+        QTest::newRow("camera over 100 MP") << R"({"camera": {"width": 20000, "height": 20000}})"
+                                            << "camera image 20000x20000 is over the limit";
     }
 
     void load_badInputNamesTheProblem() {
