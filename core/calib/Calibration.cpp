@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "calib/CalibrationFit.h"
+#include "limits/InputLimits.h"
+#include "limits/TextInput.h"
 
 namespace visguide {
 namespace {
@@ -54,9 +56,10 @@ double readNumber(const cv::FileStorage& fs, const std::string& key, const std::
 
 int readInt(const cv::FileStorage& fs, const std::string& key, const std::string& source) {
     const double v = readNumber(fs, key, source);
-    if (v != std::floor(v) || v < 1 || v > 1e6)
+    if (v != std::floor(v) || v < 1 || v > limits::kMaxImageSide)
         throw std::runtime_error(source + ": key '" + key + "' = " + std::to_string(v) +
-                                 " is not a positive image size in pixels");
+                                 " is not a positive image size in pixels (at most " +
+                                 std::to_string(limits::kMaxImageSide) + ")");
     return static_cast<int>(v);
 }
 
@@ -72,6 +75,12 @@ std::string readString(const cv::FileStorage& fs, const std::string& key,
 Calibration parse(const std::string& yaml, const std::string& source) {
     if (yaml.find_first_not_of(" \t\r\n") == std::string::npos)
         throw std::runtime_error(source + ": is empty, not a calibration YAML");
+    // OpenCV's YAML parser recurses once per level: a deep text would overflow the stack.
+    try {
+        requireYamlNesting(yaml, source);
+    } catch (const InputLimitError& e) {
+        throw std::runtime_error(e.what());  // load's errors are runtime_errors
+    }
     cv::FileStorage fs;
     try {
         fs.open(yaml,
@@ -93,6 +102,11 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     cal.table_z = readNumber(fs, "table_z", source);
     cal.image_width = readInt(fs, "image_width", source);
     cal.image_height = readInt(fs, "image_height", source);
+    if (double(cal.image_width) * cal.image_height > limits::kMaxImageMegapixels * 1e6)
+        throw std::runtime_error(source + ": image size " + std::to_string(cal.image_width) + "x" +
+                                 std::to_string(cal.image_height) + " is over the limit of " +
+                                 std::to_string(int(limits::kMaxImageMegapixels)) +
+                                 " megapixels for an image");
     cal.rms_mm = readNumber(fs, "rms_mm", source);
 
     const cv::FileNode hnode = fs["H_base_px"];
@@ -312,11 +326,14 @@ Calibration Calibration::load(const std::string& path) {
         throw std::runtime_error("calibration file '" + path + "': no such file");
     if (fs::is_directory(path, ec))
         throw std::runtime_error("calibration file '" + path + "': is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("calibration file '" + path + "': cannot be opened");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), "calibration file '" + path + "'");
+    const std::string what = "calibration file '" + path + "'";
+    std::string text;
+    try {
+        text = readTextFileBounded(path, what);
+    } catch (const InputLimitError& e) {
+        throw std::runtime_error(e.what());
+    }
+    return parse(text, what);
 }
 
 }  // namespace visguide

@@ -69,6 +69,15 @@ PickingCell::PickingCell(const SampleCell& cell, PickingCellConfig config)
         throw std::invalid_argument("calibration error must be in [0, 50] mm, got " +
                                     std::to_string(config_.calib_error_mm));
     if (cell_.classes.empty()) throw std::invalid_argument("the cell has no taught classes");
+    // The run reads each grip's two fingers (the servo's finger offset, the collision referee).
+    for (const auto& c : cell_.classes) {
+        if (c.grips.empty()) throw std::invalid_argument("class '" + c.name + "' has no grips");
+        for (std::size_t g = 0; g < c.grips.size(); ++g)
+            if (c.grips[g].fingers.size() != 2)
+                throw std::invalid_argument("class '" + c.name + "' grip " + std::to_string(g + 1) +
+                                            " has " + std::to_string(c.grips[g].fingers.size()) +
+                                            " fingers, expected 2");
+    }
     if (config_.class_mix.empty())
         for (const auto& c : cell_.classes) config_.class_mix[c.name] = 1.0;
     for (const auto& [name, w] : config_.class_mix) (void)cell_.taught(name);

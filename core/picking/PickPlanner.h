@@ -68,8 +68,8 @@ struct PickPlan {
 
 class PickPlanner {
   public:
-    // Installs the classes (ShapeModel JSON and grips) for the run; throws std::runtime_error
-    // naming the class whose model does not parse.
+    // Installs the classes (ShapeModel JSON and grips) for the run, each model under its class's
+    // name; throws std::invalid_argument naming the class whose model does not parse.
     PickPlanner(Calibration calibration, const std::vector<PartClassRecord>& classes,
                 PickSettings settings = {});
 

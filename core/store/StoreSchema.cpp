@@ -1,5 +1,6 @@
 #include "store/StoreSchema.h"
 
+#include <sqlite3.h>
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -114,7 +115,13 @@ int StoreSchema::check(SqliteConnection& db) {
     long long tables = 0;
     try {
         tables = db.queryInt("SELECT count(*) FROM sqlite_master");
+    } catch (const StoreBusyError&) {
+        throw;  // locked by another process: nothing is wrong with the file
     } catch (const StoreError& e) {
+        if (sqlite3_extended_errcode(db.handle()) == SQLITE_READONLY_ROLLBACK)
+            throw StoreError("database '" + path +
+                             "' has a hot journal (a write was interrupted) that this read-only "
+                             "open cannot roll back: open it once with write access to recover it");
         throw StoreError("'" + path + "' is a damaged SQLite database (" + e.what() + ")");
     }
 
@@ -133,6 +140,8 @@ int StoreSchema::check(SqliteConnection& db) {
     try {
         SqliteStatement s = db.prepare("PRAGMA quick_check(5)");
         while (s.step()) check += (check.empty() ? "" : "; ") + s.columnText(0);
+    } catch (const StoreBusyError&) {
+        throw;
     } catch (const StoreError& e) {
         check = e.what();
     }

@@ -316,6 +316,20 @@ class CalibrationTest : public QObject {
                                            << "missing key 'residuals_mm'";
         QTest::newRow("missing camera name")
             << q(replaceLine(good, "camera_name", "cam: x")) << "missing key 'camera_name'";
+        // Issue 12: a 20000x20000 calibration made train and locate run for minutes at 12 GB; a
+        // deeply nested YAML overflowed OpenCV's recursive parser.
+        QTest::newRow("image over 100 MP")
+            << q(replaceLine(replaceLine(good, "image_width", "image_width: 20000"), "image_height",
+                             "image_height: 20000"))
+            << "image size 20000x20000 is over the limit of 100 megapixels";
+        QTest::newRow("image side over the limit")
+            << q(replaceLine(good, "image_width", "image_width: 1000000")) << "at most 100000";
+        QTest::newRow("flow nesting bomb")
+            << "%YAML:1.0\n---\na: " + QString(100000, '[') + QString(100000, ']') + "\n"
+            << "nests 100001 levels deep";
+        QTest::newRow("dash nesting bomb")
+            << "%YAML:1.0\n---\na:\n" + QString("- ").repeated(20000) + "1\n"
+            << "levels deep, more than the limit of 64";
     }
     void load_errorsNameFileAndProblem() {
         QFETCH(QString, content);
