@@ -12,6 +12,8 @@ namespace visguide::ui {
 void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, const Calibration& calib, int count,
                        unsigned seed, int touching_pairs) {
     if (names.empty()) throw std::invalid_argument("random scene: no part class to draw");
+    if (!calib.imageSizeKnown())
+        throw std::invalid_argument("random scene: the calibration knows no image size to fill");
     std::mt19937 rng(seed);
     scene.parts.clear();
     const Eigen::Vector2d lo = calib.pixelToBase({60, 60}), hi = calib.pixelToBase({calib.image_width - 60.0, calib.image_height - 60.0});

@@ -153,7 +153,12 @@ void StudioSession::loadSampleCell() {
 }
 
 void StudioSession::randomScene(int count, unsigned seed, int touching_pairs) {
-    RandomScene::fill(*cell_->scene, drawableClassNames(), calib_, count, seed, touching_pairs);
+    try {
+        RandomScene::fill(*cell_->scene, drawableClassNames(), calib_, count, seed, touching_pairs);
+    } catch (const std::invalid_argument& e) {
+        emit refused(tr("Cannot draw a random scene: %1").arg(e.what()));
+        return;
+    }
     run_.clear();
     emit sceneChanged();
     refreshImage();

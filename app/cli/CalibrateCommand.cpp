@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "calib/Calibration.h"
 #include "calib/CalibrationFit.h"
 #include "calib/CalibrationPairsCsv.h"
 #include "camera/RegionOfInterest.h"
+#include "cli/CliSupport.h"
 #include "cli/CommandLine.h"
 
 namespace visguide::cli {
@@ -16,7 +18,7 @@ namespace {
 
 int runCalibrate(const CommandLine& args) {
     args.allowOnly({"--pairs", "--out", "--model", "--table-z", "--camera", "--image-size", "--roi",
-                    "--roi-polygon"});
+                    "--roi-polygon", "--lens"});
     // Every argument is checked before the pairs are read, so no bad flag costs a fit.
     const std::string pairs_path = args.value("--pairs");
     const std::string out_path = args.value("--out");
@@ -29,7 +31,7 @@ int runCalibrate(const CommandLine& args) {
     const double table_z = args.numberOr("--table-z", 0.0, -1e5, 1e5);
     const std::string camera = args.valueOr("--camera", "cam1");
     if (camera.empty()) throw UsageError("option --camera is empty");
-    int width = 1280, height = 1024;
+    int width = 0, height = 0;  // unknown: pairs alone know no image size
     if (args.has("--image-size")) {
         const std::vector<double> wh = args.numbers("--image-size", 2);
         for (const double v : wh)
@@ -40,6 +42,20 @@ int runCalibrate(const CommandLine& args) {
                     args.value("--image-size"));
         width = static_cast<int>(wh[0]);
         height = static_cast<int>(wh[1]);
+    }
+    // A lens knows its image size; pixel pairs measured in its distorted images are undistorted
+    // before the fit, so H_base_px maps undistorted pixels.
+    std::optional<LensModel> lens;
+    if (args.has("--lens")) {
+        lens = readLens(args.value("--lens"));
+        if (args.has("--image-size") &&
+            (width != lens->image_width || height != lens->image_height))
+            throw UsageError("option --image-size " + args.value("--image-size") +
+                             " disagrees with the lens " + args.value("--lens") + ", made for " +
+                             std::to_string(lens->image_width) + "x" +
+                             std::to_string(lens->image_height) + " images");
+        width = lens->image_width;
+        height = lens->image_height;
     }
     RegionOfInterest roi;
     if (args.has("--roi") && args.has("--roi-polygon"))
@@ -57,9 +73,12 @@ int runCalibrate(const CommandLine& args) {
 
     Calibration cal;
     try {
-        const std::vector<CalibrationPair> pairs = CalibrationPairsCsv::read(pairs_path);
+        std::vector<CalibrationPair> pairs = CalibrationPairsCsv::read(pairs_path);
+        if (lens)
+            for (CalibrationPair& p : pairs) p.uv = lens->undistortPoint(p.uv);
         cal = CalibrationFit::fit(pairs, model, table_z, width, height, camera);
-        roi.requireInside(width, height);
+        cal.lens = lens;
+        if (cal.imageSizeKnown()) roi.requireInside(width, height);
         cal.roi = roi;
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
@@ -77,6 +96,16 @@ int runCalibrate(const CommandLine& args) {
     std::snprintf(line, sizeof line, "max_mm %.4f\nmm_per_px %.6f", worst, cal.mmPerPixel());
     std::cout << line << "\n";
     std::cout << "X_base_vis " << cal.X_base_vis().toString(4) << "\n";
+    if (cal.lens) {
+        std::snprintf(line, sizeof line,
+                      "lens %dx%d, fx %.2f fy %.2f cx %.2f cy %.2f, %zu coefficients, k1 %.5f "
+                      "(pairs undistorted before the fit)",
+                      cal.lens->image_width, cal.lens->image_height, cal.lens->camera_matrix(0, 0),
+                      cal.lens->camera_matrix(1, 1), cal.lens->camera_matrix(0, 2),
+                      cal.lens->camera_matrix(1, 2), cal.lens->distortion.size(),
+                      cal.lens->distortion[0]);
+        std::cout << line << "\n";
+    }
     if (!cal.roi.isWholeImage())
         std::cout << "roi_polygon " << cal.roi.toString() << " (" << cal.roi.polygon().size()
                   << " vertices)\n";
@@ -87,8 +116,8 @@ int runCalibrate(const CommandLine& args) {
 const RegisterCommand reg{
     {"calibrate",
      "calibrate --pairs PAIRS.csv --out CAL.yml [--model similarity|affine|homography] "
-     "[--table-z MM] [--camera NAME] [--image-size W,H] [--roi X,Y,W,H | --roi-polygon U1,V1,...]  "
-     " fit to.cam from u,v,x,y pairs",
+     "[--table-z MM] [--camera NAME] [--image-size W,H] [--roi X,Y,W,H | --roi-polygon U1,V1,...] "
+     "[--lens LENS.yml]   fit to.cam from u,v,x,y pairs",
      {},
      runCalibrate}};
 

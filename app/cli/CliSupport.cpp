@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "camera/ImageFile.h"
+#include "camera/LensUndistorter.h"
 #include "cli/CommandLine.h"
 
 namespace visguide::cli {
@@ -23,8 +24,12 @@ Calibration readCalibration(const std::string& path) {
     }
 }
 
-void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib) {
-    if (image.cols != calib.image_width || image.rows != calib.image_height)
+namespace {
+
+void checkImageAgainst(const cv::Mat& image, const Calibration& calib) {
+    // A calibration of unknown image size (from pairs alone) takes an image of any size.
+    if (calib.imageSizeKnown() &&
+        (image.cols != calib.image_width || image.rows != calib.image_height))
         throw UsageError("image is " + std::to_string(image.cols) + "x" +
                          std::to_string(image.rows) + " but the calibration is for " +
                          std::to_string(calib.image_width) + "x" +
@@ -33,6 +38,36 @@ void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& cal
         calib.roi.requireInside(image.cols, image.rows);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("the calibration's ") + e.what());
+    }
+}
+
+}  // namespace
+
+void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib) {
+    checkImageAgainst(image, calib);
+    // The image stays distorted here: a command that reads pixels from it with a lens
+    // calibration would be off by the distortion, so it must come through calibratedImage.
+    if (calib.lens)
+        throw UsageError(
+            "the calibration has a lens, and this command does not undistort its "
+            "image yet (it must read it through calibratedImage)");
+}
+
+cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib) {
+    checkImageAgainst(image, calib);
+    if (!calib.lens) return image;
+    try {
+        return LensUndistorter(*calib.lens).apply(image);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("the calibration's ") + e.what());
+    }
+}
+
+LensModel readLens(const std::string& path) {
+    try {
+        return LensModel::load(path);
+    } catch (const std::exception& e) {
+        throw UsageError(e.what());
     }
 }
 

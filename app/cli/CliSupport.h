@@ -17,8 +17,15 @@ class CommandLine;
 // missing, does not decode, is empty or over the size limit.
 cv::Mat readGreyImage(const std::string& path);
 Calibration readCalibration(const std::string& path);
-// UsageError unless the image has the size the calibration was made for.
+// UsageError unless the image has the size the calibration was made for (any size when that is
+// unknown) and the calibration's region of interest lies inside it. Also UsageError for a
+// calibration with a lens: the image is not undistorted here, use calibratedImage.
 void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib);
+// The image as the calibration sees it, the one place images meet calibrations: its size and
+// region of interest checked as requireImageMatchesCalibration does, then, when it has a
+// lens, undistorted (camera/LensUndistorter.h). A calibration without a lens returns the image.
+cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib);
+LensModel readLens(const std::string& path);
 // MustExist for commands that read, CreateIfMissing for those that train.
 ModelDatabase openDatabase(const std::string& path, OpenMode mode);
 // A class name as the database accepts it.

@@ -72,9 +72,9 @@ int runTeachGrasp(const CommandLine& args) {
         throw UsageError("--here is not a location the " + robot->name + " reaches: " + why);
     }
 
-    const cv::Mat image = readGreyImage(args.value("--image"));
+    const cv::Mat raw = readGreyImage(args.value("--image"));
     const Calibration calib = readCalibration(args.value("--calib"));
-    requireImageMatchesCalibration(image, calib);
+    const cv::Mat image = calibratedImage(raw, calib);  // size checked, lens undone
     ModelDatabase db = openDatabase(args.value("--db"), OpenMode::MustExist);
     const auto record = db.loadClass(name);
     if (!record) throw UsageError("class '" + name + "' is not in " + args.value("--db") +

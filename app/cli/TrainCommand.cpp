@@ -35,9 +35,9 @@ int runTrain(const CommandLine& args) {
         selection.rect = cv::Rect(static_cast<int>(r[0]), static_cast<int>(r[1]),
                                   static_cast<int>(r[2]), static_cast<int>(r[3]));
     }
-    const cv::Mat image = readGreyImage(args.value("--image"));
+    const cv::Mat raw = readGreyImage(args.value("--image"));
     const Calibration calib = readCalibration(args.value("--calib"));
-    requireImageMatchesCalibration(image, calib);
+    const cv::Mat image = calibratedImage(raw, calib);  // size checked, lens undone
     ShapeModel model;
     try {
         model = ShapeModel::train(name, image, Segmenter(), selection);

@@ -52,11 +52,12 @@ double readNumber(const cv::FileStorage& fs, const std::string& key, const std::
     return v;
 }
 
+// An image size in pixels, or 0 for unknown.
 int readInt(const cv::FileStorage& fs, const std::string& key, const std::string& source) {
     const double v = readNumber(fs, key, source);
-    if (v != std::floor(v) || v < 1 || v > 1e6)
+    if (v != std::floor(v) || v < 0 || v > 1e6)
         throw std::runtime_error(source + ": key '" + key + "' = " + std::to_string(v) +
-                                 " is not a positive image size in pixels");
+                                 " is not a positive image size in pixels (or 0 for unknown)");
     return static_cast<int>(v);
 }
 
@@ -93,6 +94,10 @@ Calibration parse(const std::string& yaml, const std::string& source) {
     cal.table_z = readNumber(fs, "table_z", source);
     cal.image_width = readInt(fs, "image_width", source);
     cal.image_height = readInt(fs, "image_height", source);
+    if ((cal.image_width == 0) != (cal.image_height == 0))
+        throw std::runtime_error(source + ": image_width " + std::to_string(cal.image_width) +
+                                 " and image_height " + std::to_string(cal.image_height) +
+                                 " must both be known or both 0 (unknown)");
     cal.rms_mm = readNumber(fs, "rms_mm", source);
 
     const cv::FileNode hnode = fs["H_base_px"];
@@ -131,6 +136,34 @@ Calibration parse(const std::string& yaml, const std::string& source) {
         cal.residuals_mm.push_back(v);
     }
 
+    const cv::FileNode lnode = fs["lens"];
+    if (!lnode.empty() && !lnode.isNone()) {
+        cal.lens = LensModel::read(lnode, source + ", key 'lens'");
+        if (cal.lens->image_width != cal.image_width || cal.lens->image_height != cal.image_height)
+            throw std::runtime_error(
+                source + ": the lens is for " + std::to_string(cal.lens->image_width) + "x" +
+                std::to_string(cal.lens->image_height) +
+                " images but image_width x image_height is " + std::to_string(cal.image_width) +
+                "x" + std::to_string(cal.image_height));
+    }
+
+    const cv::FileNode cnode = fs["pairs_centre_px"];
+    if (!cnode.empty() && !cnode.isNone()) {
+        std::vector<double> c;
+        if (cnode.isSeq())
+            for (const cv::FileNode& item : cnode)
+                if (item.isReal() || item.isInt()) c.push_back(static_cast<double>(item));
+        if (!cnode.isSeq() || cnode.size() != 2 || c.size() != 2 || !std::isfinite(c[0]) ||
+            !std::isfinite(c[1]))
+            throw std::runtime_error(source +
+                                     ": key 'pairs_centre_px' must be [u, v], two finite numbers");
+        cal.pairs_centre_px = Eigen::Vector2d(c[0], c[1]);
+    }
+    if (cal.model == CalibrationModel::Homography && !cal.imageSizeKnown() && !cal.pairs_centre_px)
+        throw std::runtime_error(source +
+                                 ": a homography of unknown image size needs the key "
+                                 "'pairs_centre_px' (where its scale is read)");
+
     const cv::FileNode roinode = fs["roi_polygon"];
     if (!roinode.empty() && !roinode.isNone()) {
         if (!roinode.isSeq())
@@ -148,7 +181,7 @@ Calibration parse(const std::string& yaml, const std::string& source) {
         for (size_t i = 0; i + 1 < v.size(); i += 2) polygon.emplace_back(v[i], v[i + 1]);
         try {
             cal.roi = RegionOfInterest(polygon);
-            cal.roi.requireInside(cal.image_width, cal.image_height);
+            if (cal.imageSizeKnown()) cal.roi.requireInside(cal.image_width, cal.image_height);
         } catch (const std::invalid_argument& e) {
             throw std::runtime_error(source + ": key 'roi_polygon': " + e.what());
         }
@@ -196,7 +229,12 @@ Eigen::Matrix2d Calibration::jacobianBasePx(const Eigen::Vector2d& uv) const {
 }
 
 Eigen::Vector2d Calibration::imageCentre() const {
-    return {0.5 * (image_width - 1), 0.5 * (image_height - 1)};
+    if (imageSizeKnown()) return {0.5 * (image_width - 1), 0.5 * (image_height - 1)};
+    if (pairs_centre_px) return *pairs_centre_px;
+    if (model != CalibrationModel::Homography) return Eigen::Vector2d::Zero();
+    throw std::logic_error(
+        "a homography calibration of unknown image size without "
+        "pairs_centre_px has no centre to read its scale at");
 }
 
 double Calibration::mmPerPixel() const {
@@ -256,6 +294,15 @@ std::string Calibration::toYaml() const {
     fs << "H_base_px" << H;
     fs << "rms_mm" << rms_mm;
     fs << "residuals_mm" << residuals_mm;
+    if (pairs_centre_px)
+        fs << "pairs_centre_px" << std::vector<double>{pairs_centre_px->x(), pairs_centre_px->y()};
+    if (lens) {
+        fs.writeComment("The lens H_base_px's pixels are undistorted by (OpenCV calib3d model)");
+        fs << "lens"
+           << "{";
+        lens->write(fs);
+        fs << "}";
+    }
     if (!roi.isWholeImage()) {
         fs.writeComment("Region of interest: polygon vertices u1, v1, u2, v2, ... in pixels");
         std::vector<double> flat;

@@ -9,9 +9,11 @@
 //           for a down-looking camera), so that vis is right-handed with z up like the base.
 // X_base_vis() is then a rotation about z plus a translation: to.cam[cam].
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "camera/LensModel.h"
 #include "camera/RegionOfInterest.h"
 #include "geometry/Location.h"
 
@@ -29,20 +31,35 @@ class Calibration {
     CalibrationModel model = CalibrationModel::Similarity;
     Eigen::Matrix3d H_base_px = Eigen::Matrix3d::Identity();  // (u, v, 1) -> (x, y, 1), any model
     double table_z = 0;  // z of the calibrated plane in base (mm)
-    int image_width = 1280, image_height = 1024;
+    // The image size the calibration was made for; 0 x 0 when it is unknown (a fit from point
+    // pairs alone knows none), and then images of any size are taken.
+    int image_width = 0, image_height = 0;
+    // The middle of the bounding box of the pixels the fit was made from (YAML key
+    // pairs_centre_px, optional): where scale and handedness are read when the size is unknown.
+    std::optional<Eigen::Vector2d> pairs_centre_px;
     double rms_mm = 0;                 // RMS residual of the fit
     std::vector<double> residuals_mm;  // per pair, in the order given
     std::string camera_name = "cam1";
-    // The part of the view that is belt or table (YAML key roi_polygon; absent = whole image).
+    // The lens the pixels are undistorted by (YAML map `lens`; absent = none): H_base_px maps
+    // undistorted pixels, so the pairs were undistorted before the fit and every image read
+    // with this calibration is undistorted before use (app/cli/CliSupport: calibratedImage).
+    // With a lens the image size is the lens's.
+    std::optional<LensModel> lens;
+    // The part of the view that is belt or table (YAML key roi_polygon; absent = whole image),
+    // in the pixels of the image as this calibration sees it (undistorted when it has a lens).
     RegionOfInterest roi;
 
     Eigen::Vector2d pixelToBase(const Eigen::Vector2d& uv) const;
     Eigen::Vector2d baseToPixel(const Eigen::Vector2d& xy) const;
-    double mmPerPixel() const;  // scale of the similarity part at the image centre
+    bool imageSizeKnown() const { return image_width > 0 && image_height > 0; }
+    double mmPerPixel() const;  // scale of the similarity part at imageCentre()
     bool reflected() const;     // det < 0 of the linear part
     // d(pixelToBase)/d(uv) at uv: the local linear part of the map (mm per pixel).
     Eigen::Matrix2d jacobianBasePx(const Eigen::Vector2d& uv) const;
-    Eigen::Vector2d imageCentre() const;  // ((width - 1) / 2, (height - 1) / 2) in pixels
+    // ((width - 1) / 2, (height - 1) / 2) in pixels; where the size is unknown, pairs_centre_px,
+    // and for a similarity or affine map without either (its scale is the same everywhere)
+    // pixel (0, 0). std::logic_error for a homography with neither.
+    Eigen::Vector2d imageCentre() const;
 
     Location X_base_vis() const;                                  // to.cam[cam]
     Eigen::Vector2d pixelToVis(const Eigen::Vector2d& uv) const;  // mm in vis

@@ -1,10 +1,10 @@
 #include "calib/CalibrationFit.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <Eigen/Cholesky>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,8 +39,8 @@ void checkNotCollinear(const std::vector<Eigen::Vector2d>& pts, const char* what
     if (!(r >= CalibrationFit::kMinSpreadRatio))
         throw std::invalid_argument(std::string("the ") + what +
                                     " are collinear: smallest/largest singular value of their "
-                                    "spread is " + fmt(r) + ", below " +
-                                    fmt(CalibrationFit::kMinSpreadRatio));
+                                    "spread is " +
+                                    fmt(r) + ", below " + fmt(CalibrationFit::kMinSpreadRatio));
 }
 
 void checkDistinct(const std::vector<Eigen::Vector2d>& pts, const char* what) {
@@ -52,8 +52,8 @@ void checkDistinct(const std::vector<Eigen::Vector2d>& pts, const char* what) {
         for (size_t j = i + 1; j < pts.size(); ++j)
             if ((pts[i] - pts[j]).norm() <= tol)
                 throw std::invalid_argument("pairs " + std::to_string(i + 1) + " and " +
-                                            std::to_string(j + 1) + " have the same " + what +
-                                            " " + point(pts[i]));
+                                            std::to_string(j + 1) + " have the same " + what + " " +
+                                            point(pts[i]));
 }
 
 // With exactly four pairs a homography is determined only if no three are collinear.
@@ -109,9 +109,12 @@ Eigen::Matrix3d fromLinear(const Eigen::Matrix2d& A, const Eigen::Vector2d& t) {
 
 const char* calibrationModelName(CalibrationModel model) {
     switch (model) {
-        case CalibrationModel::Similarity: return "similarity";
-        case CalibrationModel::Affine: return "affine";
-        case CalibrationModel::Homography: return "homography";
+        case CalibrationModel::Similarity:
+            return "similarity";
+        case CalibrationModel::Affine:
+            return "affine";
+        case CalibrationModel::Homography:
+            return "homography";
     }
     return "unknown";
 }
@@ -131,9 +134,9 @@ int CalibrationFit::minimumPairs(CalibrationModel model) {
 void CalibrationFit::validate(const std::vector<CalibrationPair>& pairs, CalibrationModel model) {
     const int need = minimumPairs(model);
     if (static_cast<int>(pairs.size()) < need)
-        throw std::invalid_argument("a " + std::string(calibrationModelName(model)) + " fit needs at least " +
-                                    std::to_string(need) + " point pairs, got " +
-                                    std::to_string(pairs.size()));
+        throw std::invalid_argument("a " + std::string(calibrationModelName(model)) +
+                                    " fit needs at least " + std::to_string(need) +
+                                    " point pairs, got " + std::to_string(pairs.size()));
     std::vector<Eigen::Vector2d> uvs, xys;
     for (size_t i = 0; i < pairs.size(); ++i) {
         const auto& p = pairs[i];
@@ -185,7 +188,8 @@ Eigen::Matrix3d CalibrationFit::fitSimilarity(const std::vector<CalibrationPair>
         }
     }
     if (!std::isfinite(best_sse))
-        throw std::invalid_argument("similarity fit failed: no positive scale for either handedness");
+        throw std::invalid_argument(
+            "similarity fit failed: no positive scale for either handedness");
     return best;
 }
 
@@ -284,22 +288,36 @@ Eigen::Matrix3d CalibrationFit::fitHomography(const std::vector<CalibrationPair>
 Calibration CalibrationFit::fit(const std::vector<CalibrationPair>& pairs, CalibrationModel model,
                                 double table_z, int image_width, int image_height,
                                 const std::string& camera_name) {
-    if (!std::isfinite(table_z))
-        throw std::invalid_argument("table_z is not a finite number");
-    if (image_width <= 0 || image_height <= 0)
+    if (!std::isfinite(table_z)) throw std::invalid_argument("table_z is not a finite number");
+    const bool unknown = image_width == 0 && image_height == 0;
+    if (!unknown && (image_width <= 0 || image_height <= 0))
         throw std::invalid_argument("image size " + std::to_string(image_width) + "x" +
-                                    std::to_string(image_height) + " is not positive");
+                                    std::to_string(image_height) +
+                                    " is not positive (0x0 for unknown)");
     Calibration cal;
     cal.model = model;
     switch (model) {
-        case CalibrationModel::Similarity: cal.H_base_px = fitSimilarity(pairs); break;
-        case CalibrationModel::Affine: cal.H_base_px = fitAffine(pairs); break;
-        case CalibrationModel::Homography: cal.H_base_px = fitHomography(pairs); break;
+        case CalibrationModel::Similarity:
+            cal.H_base_px = fitSimilarity(pairs);
+            break;
+        case CalibrationModel::Affine:
+            cal.H_base_px = fitAffine(pairs);
+            break;
+        case CalibrationModel::Homography:
+            cal.H_base_px = fitHomography(pairs);
+            break;
     }
     cal.table_z = table_z;
     cal.image_width = image_width;
     cal.image_height = image_height;
     cal.camera_name = camera_name;
+    // The middle of the pixels' bounding box: where the fit is supported from all sides.
+    Eigen::Vector2d lo = pairs.front().uv, hi = pairs.front().uv;
+    for (const auto& p : pairs) {
+        lo = lo.cwiseMin(p.uv);
+        hi = hi.cwiseMax(p.uv);
+    }
+    cal.pairs_centre_px = 0.5 * (lo + hi);
     cal.residuals_mm = residualsMm(cal.H_base_px, pairs);
     cal.rms_mm = rms(cal.residuals_mm);
     return cal;

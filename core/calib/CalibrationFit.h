@@ -17,7 +17,7 @@
 namespace visguide {
 
 class CalibrationFit {
-public:
+  public:
     // Below this ratio of the smallest to the largest singular value of the centred point
     // spread, the points are treated as collinear (a line tells nothing across it).
     static constexpr double kMinSpreadRatio = 1e-3;
@@ -32,9 +32,10 @@ public:
     static Eigen::Matrix3d fitAffine(const std::vector<CalibrationPair>& pairs);
     static Eigen::Matrix3d fitHomography(const std::vector<CalibrationPair>& pairs);
 
-    // Validates, fits the model and fills a Calibration: H_base_px, rms_mm, residuals_mm.
+    // Validates, fits the model and fills a Calibration: H_base_px, rms_mm, residuals_mm,
+    // pairs_centre_px. The image size is 0 x 0 (unknown) unless given: pairs alone know none.
     static Calibration fit(const std::vector<CalibrationPair>& pairs, CalibrationModel model,
-                           double table_z = 0, int image_width = 1280, int image_height = 1024,
+                           double table_z = 0, int image_width = 0, int image_height = 0,
                            const std::string& camera_name = "cam1");
 
     // Residual (mm, in base) of each pair under H_base_px, in the order given.

@@ -203,6 +203,24 @@ class CalibrateCommandTest : public QObject {
         QVERIFY(mask.at<uchar>(470, 630) == 0);
     }
 
+    // Issue 10: `calibrate --pairs` without --image-size recorded 1280x1024, which made `train`
+    // refuse images of any other size. Pairs know no image size: it is recorded as unknown.
+    void noImageSize_recordsUnknown_notAnInventedSize() {
+        QTemporaryDir dir;
+        const QString pairs = dir.filePath("pairs.csv"), cal_path = dir.filePath("cal.yml");
+        writeText(pairs, QByteArray::fromStdString(CalibrationPairsCsv::format(gridPairs())));
+        const Run r = runVisguide({"calibrate", "--pairs", pairs, "--out", cal_path});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Calibration cal = Calibration::load(cal_path.toStdString());
+        QCOMPARE(cal.image_width, 0);
+        QCOMPARE(cal.image_height, 0);
+        // The output lines are those of before.
+        const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 5);
+        QVERIFY(lines[1].startsWith("max_mm ") && lines[2].startsWith("mm_per_px 0.25"));
+        QVERIFY(lines[3].startsWith("X_base_vis ") && lines[4].startsWith("wrote "));
+    }
+
     void noRoi_isTheWholeImage_andPrintsNoRoiLine() {
         QTemporaryDir dir;
         const QString pairs = dir.filePath("pairs.csv"), cal_path = dir.filePath("cal.yml");

@@ -172,6 +172,33 @@ private slots:
         QVERIFY(cal.rms_mm > 0.5);
     }
 
+    // Issue 10: pairs alone know no image size, so the fit must not invent one.
+    void fit_withoutImageSize_recordsUnknown_andReadsScaleAtThePairs() {
+        std::vector<CalibrationPair> pairs;
+        const Eigen::Matrix3d H = homographyTruth();
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 3; ++j) {
+                const Eigen::Vector2d uv(200 + 100.0 * i, 300 + 50.0 * j);
+                pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
+            }
+        const Calibration cal = CalibrationFit::fit(pairs, CalibrationModel::Homography);
+        QCOMPARE(cal.image_width, 0);
+        QCOMPARE(cal.image_height, 0);
+        QVERIFY(!cal.imageSizeKnown());
+        QVERIFY(cal.pairs_centre_px.has_value());
+        QCOMPARE(*cal.pairs_centre_px, Eigen::Vector2d(350, 350));
+        QCOMPARE(cal.imageCentre(), Eigen::Vector2d(350, 350));
+        const double at_pairs = std::sqrt(std::abs(cal.jacobianBasePx({350, 350}).determinant()));
+        QVERIFY(std::abs(cal.mmPerPixel() - at_pairs) < 1e-12);
+        // Given a size, the centre is the image's.
+        const Calibration sized =
+            CalibrationFit::fit(pairs, CalibrationModel::Homography, 0, 640, 480);
+        QCOMPARE(sized.imageCentre(), Eigen::Vector2d(319.5, 239.5));
+        QVERIFY_EXCEPTION_THROWN(
+            CalibrationFit::fit(pairs, CalibrationModel::Homography, 0, 640, 0),
+            std::invalid_argument);
+    }
+
     void fitSimilarity_mirroredData_choosesReflection() {
         // An upright similarity fitted to mirrored data would leave residuals of the field's
         // size; the reflected candidate must win and fit exactly.

@@ -32,6 +32,8 @@ Calibration make(CalibrationModel model, const Eigen::Matrix3d& H, double table_
     cal.model = model;
     cal.H_base_px = H;
     cal.table_z = table_z;
+    cal.image_width = 1280;  // the size these maps are probed over (probePixels)
+    cal.image_height = 1024;
     return cal;
 }
 
@@ -235,6 +237,68 @@ class CalibrationTest : public QObject {
         QVERIFY(std::abs(cal.mmPerPixel() - 2.4999512147040767e-01) < 1e-15);
         // Written again, it is the same file (nothing new is added for a calibration of before).
         QCOMPARE(QString::fromStdString(cal.toYaml()), QString(kFileOfBefore));
+    }
+
+    void unknownImageSize_roundTripsAsZero() {
+        QFETCH_GLOBAL(Calibration, cal);
+        Calibration in = cal;
+        in.image_width = in.image_height = 0;
+        in.pairs_centre_px = Eigen::Vector2d(600.25, 480.5);
+        const std::string yaml = in.toYaml();
+        QVERIFY(yaml.find("image_width: 0") != std::string::npos);
+        const Calibration out = Calibration::fromYaml(yaml);
+        QVERIFY(!out.imageSizeKnown());
+        QCOMPARE(*out.pairs_centre_px, *in.pairs_centre_px);
+        QCOMPARE(out.imageCentre(), Eigen::Vector2d(600.25, 480.5));
+        QCOMPARE(out.mmPerPixel(), in.mmPerPixel());
+    }
+
+    void unknownImageSize_badCombinations_areRefused_data() {
+        QTest::addColumn<QString>("width");
+        QTest::addColumn<QString>("height");
+        QTest::addColumn<QString>("model");
+        QTest::addColumn<QString>("fragment");
+        QTest::newRow("width only") << "0"
+                                    << "1024"
+                                    << "similarity"
+                                    << "must both be known or both 0";
+        QTest::newRow("height only") << "1280"
+                                     << "0"
+                                     << "similarity"
+                                     << "must both be known or both 0";
+        QTest::newRow("negative") << "-1"
+                                  << "-1"
+                                  << "similarity"
+                                  << "not a positive image size";
+        QTest::newRow("homography without a centre") << "0"
+                                                     << "0"
+                                                     << "homography"
+                                                     << "pairs_centre_px";
+    }
+    void unknownImageSize_badCombinations_areRefused() {
+        QFETCH(QString, width);
+        QFETCH(QString, height);
+        QFETCH(QString, model);
+        QFETCH(QString, fragment);
+        std::string yaml =
+            replaceLine(kFileOfBefore, "image_width", "image_width: " + width.toStdString());
+        yaml = replaceLine(yaml, "image_height", "image_height: " + height.toStdString());
+        if (model == "homography") yaml = replaceLine(yaml, "model", "model: homography");
+        try {
+            Calibration::fromYaml(yaml);
+            QFAIL("fromYaml succeeded");
+        } catch (const std::runtime_error& e) {
+            QVERIFY2(QString(e.what()).contains(fragment), e.what());
+        }
+    }
+
+    void unknownImageSize_similarityWithoutCentre_loads() {
+        std::string yaml = replaceLine(kFileOfBefore, "image_width", "image_width: 0");
+        yaml = replaceLine(yaml, "image_height", "image_height: 0");
+        const Calibration cal = Calibration::fromYaml(yaml);
+        QVERIFY(!cal.imageSizeKnown());
+        // Its scale is the same everywhere, so there is no centre to need.
+        QVERIFY(std::abs(cal.mmPerPixel() - 2.4999512147040767e-01) < 1e-15);
     }
 
     void roi_roundTripsThroughYaml() {

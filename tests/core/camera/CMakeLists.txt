@@ -7,3 +7,5 @@ visguide_add_test(ImageFileTest SOURCES ImageFileTest.cpp LIBS visguide::camera 
 visguide_add_test(ImageListSourceTest SOURCES ImageListSourceTest.cpp LIBS visguide::camera LABELS camera)
 visguide_add_test(VideoCaptureSourceTest SOURCES VideoCaptureSourceTest.cpp LIBS visguide::camera LABELS camera)
 visguide_add_test(RegionOfInterestTest SOURCES RegionOfInterestTest.cpp LIBS visguide::camera LABELS camera)
+visguide_add_test(LensModelTest SOURCES LensModelTest.cpp LIBS visguide::camera LABELS camera)
+visguide_add_test(LensUndistorterTest SOURCES LensUndistorterTest.cpp LIBS visguide::camera LABELS camera)
