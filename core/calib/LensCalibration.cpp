@@ -123,7 +123,10 @@ LensCalibrationResult LensCalibration::calibrate(const std::vector<cv::Mat>& ima
             "the " + boardName(board.inner_corners) + " board is found in " +
             std::to_string(image_points.size()) + " of " + std::to_string(images.size()) +
             " images, at least " + std::to_string(kMinViews) + " are needed" +
-            (missing.empty() ? std::string() : " (not found in " + missing + ")"));
+            (missing.empty() ? std::string() : " (not found in " + missing + ")") +
+            (image_points.empty() ? "; COLSxROWS counts the inner corners, where four squares "
+                                    "meet (a board of 10x7 squares is 9x6)"
+                                  : ""));
 
     cv::Mat K, D;
     std::vector<cv::Mat> rvecs, tvecs;

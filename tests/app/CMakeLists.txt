@@ -8,6 +8,8 @@ function(visguide_add_cli_test name)
 endfunction()
 
 visguide_add_cli_test(CalibrateCommandTest SOURCES CalibrateCommandTest.cpp LIBS visguide::calib LABELS calib)
+visguide_add_cli_test(CalibrateLensCommandTest SOURCES CalibrateLensCommandTest.cpp
+  LIBS visguide::camera opencv_imgcodecs LABELS calib)
 
 # The sample cell and the whole command-line chain (train, teach-grasp, locate, models).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chain/CMakeLists.txt)

@@ -7,6 +7,7 @@
 
 #include "calib/Calibration.h"
 #include "calib/CalibrationPairsCsv.h"
+#include "camera/LensModel.h"
 
 using visguide::Calibration;
 using visguide::CalibrationPair;
@@ -94,6 +95,9 @@ std::vector<BadCase> badCases() {
         {"bad --table-z", good, with({"--table-z", "low"}), "option --table-z"},
         {"bad --image-size", good, with({"--image-size", "640"}), "option --image-size"},
         {"unknown option", good, with({"--fast", "1"}), "unknown option --fast"},
+        {"missing lens file", good, with({"--lens", "/no/such/lens.yml"}),
+         "lens file '/no/such/lens.yml': no such file"},
+        {"lens file not YAML", good, with({"--lens", "PAIRS"}), "is not OpenCV FileStorage YAML"},
         {"--roi and --roi-polygon", good,
          with({"--roi", "0,0,10,10", "--roi-polygon", "0,0,9,0,0,9"}), "give one"},
         {"--roi with 3 numbers", good, with({"--roi", "0,0,10"}),
@@ -219,6 +223,57 @@ class CalibrateCommandTest : public QObject {
         QCOMPARE(lines.size(), 5);
         QVERIFY(lines[1].startsWith("max_mm ") && lines[2].startsWith("mm_per_px 0.25"));
         QVERIFY(lines[3].startsWith("X_base_vis ") && lines[4].startsWith("wrote "));
+    }
+
+    // Pixel pairs measured in the raw images of a distorting lens: with --lens they are
+    // undistorted before the fit, which is then as exact as on an ideal camera.
+    void lens_pairsUndistortedBeforeTheFit_andRecorded() {
+        QTemporaryDir dir;
+        const QString pairs = dir.filePath("pairs.csv"), cal_path = dir.filePath("cal.yml");
+        const QString lens_path = dir.filePath("lens.yml");
+        visguide::LensModel lens;
+        lens.camera_matrix = cv::Matx33d(1066, 0, 650.5, 0, 1066.2, 505.25, 0, 0, 1);
+        lens.distortion = {-0.28, 0.05, 0.001, -0.0005, 0.1};
+        lens.image_width = 1280;
+        lens.image_height = 1024;
+        lens.save(lens_path.toStdString());
+        std::vector<CalibrationPair> raw = gridPairs(6);  // uv here: where an ideal camera sees it
+        std::vector<cv::Point2d> ideal;
+        for (const auto& p : raw) ideal.emplace_back(p.uv.x(), p.uv.y());
+        const std::vector<cv::Point2d> seen = lens.distortPoints(ideal);
+        for (size_t i = 0; i < raw.size(); ++i) raw[i].uv = {seen[i].x, seen[i].y};
+        writeText(pairs, QByteArray::fromStdString(CalibrationPairsCsv::format(raw)));
+
+        const Run with_lens =
+            runVisguide({"calibrate", "--pairs", pairs, "--out", cal_path, "--lens", lens_path});
+        QVERIFY2(with_lens.code == 0, qPrintable(with_lens.err));
+        const Calibration cal = Calibration::load(cal_path.toStdString());
+        QVERIFY2(cal.rms_mm < 1e-4, qPrintable(QString::number(cal.rms_mm)));
+        QVERIFY(cal.lens.has_value());
+        QVERIFY(*cal.lens == lens);
+        QCOMPARE(cal.image_width, 1280);
+        QCOMPARE(cal.image_height, 1024);
+        const Eigen::Vector2d corner(seen.back().x, seen.back().y);
+        QVERIFY((cal.pixelToBase(cal.lens->undistortPoint(corner)) - raw.back().xy).norm() < 1e-4);
+        const QStringList lines = with_lens.out.split('\n', Qt::SkipEmptyParts);
+        QVERIFY2(lines[0].startsWith("rms_mm 0.0000 (36 pairs, similarity"), qPrintable(lines[0]));
+        QVERIFY2(with_lens.out.contains("\nlens 1280x1024, fx 1066.00"), qPrintable(with_lens.out));
+
+        // The same raw pairs without the lens: the distortion is left in the residuals.
+        const Run without = runVisguide({"calibrate", "--pairs", pairs, "--out", cal_path});
+        QVERIFY2(without.code == 0, qPrintable(without.err));
+        const Calibration plain = Calibration::load(cal_path.toStdString());
+        QVERIFY2(plain.rms_mm > 1.0, qPrintable(QString::number(plain.rms_mm)));
+        QVERIFY(!plain.lens.has_value());
+
+        // A lens fixes the image size; a different --image-size is refused, nothing written.
+        QFile::remove(cal_path);
+        const Run clash = runVisguide({"calibrate", "--pairs", pairs, "--out", cal_path, "--lens",
+                                       lens_path, "--image-size", "640,480"});
+        QCOMPARE(clash.code, 2);
+        QVERIFY2(clash.err.contains("disagrees with the lens") && clash.err.count('\n') == 1,
+                 qPrintable(clash.err));
+        QVERIFY(!QFile::exists(cal_path));
     }
 
     void noRoi_isTheWholeImage_andPrintsNoRoiLine() {

@@ -8,3 +8,4 @@ visguide_add_test(CalibPairsSampleTest SOURCES CalibPairsSampleTest.cpp LIBS vis
 add_executable(calib_pairs_generator CalibPairsGenerator.cpp)
 target_link_libraries(calib_pairs_generator PRIVATE visguide::calib visguide::camera)
 target_compile_definitions(calib_pairs_generator PRIVATE VISGUIDE_SAMPLES_DIR="${VISGUIDE_SAMPLES_DIR}")
+visguide_add_test(LensCalibrationTest SOURCES LensCalibrationTest.cpp LIBS visguide::calib opencv_imgcodecs LABELS calib)
