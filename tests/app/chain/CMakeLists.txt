@@ -5,3 +5,9 @@ foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
 endforeach()
+
+# Images meeting calibrations: unknown image size, region of interest, lens undistortion.
+visguide_add_cli_test(CalibratedImageTest SOURCES CalibratedImageTest.cpp
+  LIBS visguide::calib opencv_imgcodecs opencv_imgproc LABELS chain)
+target_include_directories(CalibratedImageTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(CalibratedImageTest PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,181 @@
+// Images meeting calibrations in the command line (issue 10), on the sample cell's LIG:
+//  - a calibration from pairs alone knows no image size: `train` takes an image of another size
+//    (it refused any but the invented 1280x1024 before), one with a known size still refuses it;
+//  - a calibration's region of interest that leaves the image is refused;
+//  - a calibration with a lens: the image is undistorted before anything reads pixels from it,
+//    so training on a photograph through a strongly distorting lens puts the part's centre C
+//    where an ideal camera sees it (the distortion moves it by about 14 px);
+//  - `locate` does not undistort yet, so it refuses a calibration with a lens.
+#include <QRegularExpression>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "CliRunner.h"
+#include "calib/CalibrationPairsCsv.h"
+#include "camera/LensModel.h"
+
+using visguide::LensModel;
+
+namespace {
+
+// C = (u, v) px from `train`'s line.
+cv::Point2d trainedCentre(const CliRun& r) {
+    const QRegularExpression re("model frame at C = \\(([-\\d.]+), ([-\\d.]+)\\) px");
+    const auto m = re.match(QString::fromUtf8(r.out));
+    if (!m.hasMatch()) return {-1e9, -1e9};
+    return {m.captured(1).toDouble(), m.captured(2).toDouble()};
+}
+
+// A barrel lens whose principal point is far from the part at the image centre.
+LensModel offAxisBarrel() {
+    LensModel lens;
+    lens.camera_matrix = cv::Matx33d(1200, 0, 300, 0, 1200, 250, 0, 0, 1);
+    lens.distortion = {-0.25, 0.04, 0, 0, 0};
+    lens.image_width = 1280;
+    lens.image_height = 1024;
+    return lens;
+}
+
+}  // namespace
+
+class CalibratedImageTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString image_, cal_unknown_, cal_sized_;
+
+    QString p(const QString& name) const { return dir_.filePath(name); }
+
+  private slots:
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        image_ = p("lig.png");
+        cal_unknown_ = p("cal-unknown.yml");
+        cal_sized_ = p("cal-sized.yml");
+        const QString pairs = samplesCell() + "/calib_pairs.csv";
+        CliRun r;
+        QStringList a{"render", "--scene", samplesCell() + "/train_LIG.json", "--out", image_};
+        VG_OK(r, a);
+        a = QStringList{"calibrate", "--pairs", pairs, "--out", cal_unknown_};
+        VG_OK(r, a);
+        a = QStringList{"calibrate", "--pairs",      pairs,      "--out",
+                        cal_sized_,  "--image-size", "1280,1024"};
+        VG_OK(r, a);
+    }
+
+    // Issue 10: "calibrate --pairs without --image-size silently records 1280x1024, and train
+    // then refuses an image of any other size."
+    void unknownSize_takesAnImageOfAnotherSize_knownSizeRefusesIt() {
+        const cv::Mat full = cv::imread(image_.toStdString(), cv::IMREAD_GRAYSCALE);
+        QCOMPARE(full.size(), cv::Size(1280, 1024));
+        const QString crop = p("lig-crop.png");
+        QVERIFY(cv::imwrite(crop.toStdString(), full(cv::Rect(140, 112, 1000, 800)).clone()));
+        CliRun r;
+        QStringList a{"train",   "--db", p("crop.db"), "--name",    "LIG",
+                      "--image", crop,   "--calib",    cal_unknown_};
+        VG_OK(r, a);
+        // The part where it was, 140 and 112 px nearer the crop's origin.
+        CliRun whole;
+        a = QStringList{"train",   "--db", p("whole.db"), "--name",    "LIG",
+                        "--image", image_, "--calib",     cal_unknown_};
+        VG_OK(whole, a);
+        const cv::Point2d c_crop = trainedCentre(r), c_whole = trainedCentre(whole);
+        QVERIFY2(cv::norm(c_crop + cv::Point2d(140, 112) - c_whole) < 0.01,
+                 qPrintable(QString::fromUtf8(r.out + whole.out)));
+
+        const QStringList refused{"train",   "--db", p("sized.db"), "--name",  "LIG",
+                                  "--image", crop,   "--calib",     cal_sized_};
+        r = vg(refused);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.errLine().contains("image is 1000x800 but the calibration is for 1280x1024"),
+                 qPrintable(r.errLine()));
+        QVERIFY(!QFile::exists(p("sized.db")));
+    }
+
+    void roiLeavingTheImage_isRefused() {
+        const QString cal = p("cal-roi.yml");
+        CliRun r;
+        QStringList a{"calibrate", "--pairs",       samplesCell() + "/calib_pairs.csv", "--out",
+                      cal,         "--roi-polygon", "10,10,1200,10,1200,1000,10,1000"};
+        VG_OK(r, a);
+        // Inside the 1280x1024 image: taken.
+        a = QStringList{"train",   "--db", p("roi-ok.db"), "--name", "LIG",
+                        "--image", image_, "--calib",      cal};
+        VG_OK(r, a);
+        const cv::Mat full = cv::imread(image_.toStdString(), cv::IMREAD_GRAYSCALE);
+        const QString crop = p("lig-small.png");
+        QVERIFY(cv::imwrite(crop.toStdString(), full(cv::Rect(0, 0, 1100, 1024)).clone()));
+        r = vg({"train", "--db", p("roi.db"), "--name", "LIG", "--image", crop, "--calib", cal});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(
+            r.errLine().contains("the calibration's region of interest: vertex 2 (1200, 10) is "
+                                 "outside the 1100x1024 image"),
+            qPrintable(r.errLine()));
+        QCOMPARE(r.errLines(), 1);
+        QVERIFY(!QFile::exists(p("roi.db")));
+    }
+
+    void lens_imageIsUndistortedBeforeTraining() {
+        const LensModel lens = offAxisBarrel();
+        const QString lens_path = p("lens.yml");
+        lens.save(lens_path.toStdString());
+        // The sample's pairs as that lens would have measured them, and the training image as
+        // it would have photographed it: raw pixel q shows what the ideal camera shows at
+        // undistort(q).
+        std::vector<visguide::CalibrationPair> pairs =
+            visguide::CalibrationPairsCsv::read((samplesCell() + "/calib_pairs.csv").toStdString());
+        std::vector<cv::Point2d> ideal;
+        for (const auto& pr : pairs) ideal.emplace_back(pr.uv.x(), pr.uv.y());
+        const std::vector<cv::Point2d> seen = lens.distortPoints(ideal);
+        for (size_t i = 0; i < pairs.size(); ++i) pairs[i].uv = {seen[i].x, seen[i].y};
+        const QString raw_pairs = p("raw_pairs.csv");
+        {
+            QFile f(raw_pairs);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray::fromStdString(visguide::CalibrationPairsCsv::format(pairs)));
+        }
+        const cv::Mat ideal_image = cv::imread(image_.toStdString(), cv::IMREAD_GRAYSCALE);
+        std::vector<cv::Point2d> px;
+        for (int v = 0; v < 1024; ++v)
+            for (int u = 0; u < 1280; ++u) px.emplace_back(u, v);
+        const std::vector<cv::Point2d> at = lens.undistortPoints(px);
+        cv::Mat map_x(1024, 1280, CV_32FC1), map_y(1024, 1280, CV_32FC1);
+        for (size_t i = 0; i < at.size(); ++i) {
+            map_x.at<float>(int(px[i].y), int(px[i].x)) = float(at[i].x);
+            map_y.at<float>(int(px[i].y), int(px[i].x)) = float(at[i].y);
+        }
+        cv::Mat raw_image;
+        cv::remap(ideal_image, raw_image, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        const QString raw_png = p("lig-raw.png");
+        QVERIFY(cv::imwrite(raw_png.toStdString(), raw_image));
+
+        const QString cal_lens = p("cal-lens.yml");
+        CliRun r;
+        QStringList a{"calibrate", "--pairs", raw_pairs, "--out", cal_lens, "--lens", lens_path};
+        VG_OK(r, a);
+        CliRun ideal_run, lens_run, naive_run;
+        a = QStringList{"train",   "--db", p("ideal.db"), "--name",    "LIG",
+                        "--image", image_, "--calib",     cal_unknown_};
+        VG_OK(ideal_run, a);
+        a = QStringList{"train",   "--db",  p("lens.db"), "--name", "LIG",
+                        "--image", raw_png, "--calib",    cal_lens};
+        VG_OK(lens_run, a);
+        // The raw photograph read as if there were no lens: C is where the distortion put it.
+        a = QStringList{"train",   "--db",  p("naive.db"), "--name",    "LIG",
+                        "--image", raw_png, "--calib",     cal_unknown_};
+        VG_OK(naive_run, a);
+        const cv::Point2d c_ideal = trainedCentre(ideal_run), c_lens = trainedCentre(lens_run);
+        const cv::Point2d c_naive = trainedCentre(naive_run);
+        qInfo("C ideal (%.3f, %.3f), through the lens undistorted (%.3f, %.3f), raw (%.3f, %.3f)",
+              c_ideal.x, c_ideal.y, c_lens.x, c_lens.y, c_naive.x, c_naive.y);
+        QVERIFY2(cv::norm(c_lens - c_ideal) < 0.1, qPrintable(QString::fromUtf8(lens_run.out)));
+        QVERIFY2(cv::norm(c_naive - c_ideal) > 5, qPrintable(QString::fromUtf8(naive_run.out)));
+
+        // locate reads its image without undistorting (not yet through calibratedImage): refused.
+        r = vg({"locate", "--db", p("lens.db"), "--calib", cal_lens, "--image", raw_png});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.errLine().contains("the calibration has a lens"), qPrintable(r.errLine()));
+    }
+};
+
+QTEST_GUILESS_MAIN(CalibratedImageTest)
+#include "CalibratedImageTest.moc"
