@@ -74,8 +74,23 @@ int runCalibrate(const CommandLine& args) {
     Calibration cal;
     try {
         std::vector<CalibrationPair> pairs = CalibrationPairsCsv::read(pairs_path);
-        if (lens)
+        if (lens) {
+            // The distortion polynomial holds only over the image it was fitted on; beyond it
+            // (pairs measured with another camera or resolution) it diverges.
+            for (size_t i = 0; i < pairs.size(); ++i) {
+                const Eigen::Vector2d& uv = pairs[i].uv;
+                if (uv.x() < -0.5 || uv.y() < -0.5 || uv.x() > lens->image_width - 0.5 ||
+                    uv.y() > lens->image_height - 0.5) {
+                    char where[160];
+                    std::snprintf(
+                        where, sizeof where,
+                        "pair %zu: pixel (%.2f, %.2f) is outside the %dx%d image of the lens ",
+                        i + 1, uv.x(), uv.y(), lens->image_width, lens->image_height);
+                    throw UsageError(where + args.value("--lens"));
+                }
+            }
             for (CalibrationPair& p : pairs) p.uv = lens->undistortPoint(p.uv);
+        }
         cal = CalibrationFit::fit(pairs, model, table_z, width, height, camera);
         cal.lens = lens;
         if (cal.imageSizeKnown()) roi.requireInside(width, height);

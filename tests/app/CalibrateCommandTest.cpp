@@ -274,6 +274,19 @@ class CalibrateCommandTest : public QObject {
         QVERIFY2(clash.err.contains("disagrees with the lens") && clash.err.count('\n') == 1,
                  qPrintable(clash.err));
         QVERIFY(!QFile::exists(cal_path));
+
+        // Pairs beyond the lens's image (another camera's, or another resolution's): refused.
+        visguide::LensModel small = lens;
+        small.image_width = 640;
+        small.image_height = 480;
+        small.save(lens_path.toStdString());
+        const Run outside =
+            runVisguide({"calibrate", "--pairs", pairs, "--out", cal_path, "--lens", lens_path});
+        QCOMPARE(outside.code, 2);
+        QVERIFY2(outside.err.contains("is outside the 640x480 image of the lens") &&
+                     outside.err.count('\n') == 1,
+                 qPrintable(outside.err));
+        QVERIFY(!QFile::exists(cal_path));
     }
 
     void noRoi_isTheWholeImage_andPrintsNoRoiLine() {
