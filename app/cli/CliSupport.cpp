@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "camera/ImageFile.h"
-#include "camera/LensUndistorter.h"
 #include "cli/CommandLine.h"
 
 namespace visguide::cli {
@@ -53,14 +52,27 @@ void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& cal
             "image yet (it must read it through calibratedImage)");
 }
 
-cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib) {
-    checkImageAgainst(image, calib);
-    if (!calib.lens) return image;
+CalibratedImages::CalibratedImages(Calibration calib) : calib_(std::move(calib)) {
+    if (!calib_.lens) return;
     try {
-        return LensUndistorter(*calib.lens).apply(image);
+        undistorter_.emplace(*calib_.lens);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("the calibration's ") + e.what());
     }
+}
+
+cv::Mat CalibratedImages::operator()(const cv::Mat& image) const {
+    checkImageAgainst(image, calib_);
+    if (!undistorter_) return image;
+    try {
+        return undistorter_->apply(image);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("the calibration's ") + e.what());
+    }
+}
+
+cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib) {
+    return CalibratedImages(calib)(image);
 }
 
 LensModel readLens(const std::string& path) {

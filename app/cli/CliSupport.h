@@ -3,9 +3,11 @@
 // one line that names the file and the problem.
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
 #include "calib/Calibration.h"
+#include "camera/LensUndistorter.h"
 #include "geometry/Location.h"
 #include "store/ModelDatabase.h"
 
@@ -24,6 +26,16 @@ void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& cal
 // The image as the calibration sees it, the one place images meet calibrations: its size and
 // region of interest checked as requireImageMatchesCalibration does, then, when it has a
 // lens, undistorted (camera/LensUndistorter.h). A calibration without a lens returns the image.
+// For a stream of images keep one CalibratedImages: the lens's remap tables are made once.
+class CalibratedImages {
+  public:
+    explicit CalibratedImages(Calibration calib);
+    cv::Mat operator()(const cv::Mat& image) const;
+
+  private:
+    Calibration calib_;
+    std::optional<LensUndistorter> undistorter_;
+};
 cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib);
 LensModel readLens(const std::string& path);
 // MustExist for commands that read, CreateIfMissing for those that train.
