@@ -6,11 +6,15 @@
 //    solvePnP, lens fixed) within 0.25 px (0.188 and 0.185 measured; 1.6 to 1.7 px with the
 //    distortion left out), and undistorted they lie on straight lines (a pinhole camera images
 //    the board's straight rows straight) to 0.12 px (0.09 measured; the raw corners 0.63 px).
+//  - Ground truth: 9 views of a board rendered through a known lens (3x3 samples a pixel): the
+//    camera matrix within 0.5% and 2 px, undistorted points within 0.05 px of the true lens's
+//    up to a homography (0.012 px measured) and 0.25 px without (0.053 px).
 //  - Bad input: views without the board, images of two sizes, board texts.
 #include <QtTest>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "calib/LensCalibration.h"
 
@@ -87,6 +91,65 @@ double straightness(const std::vector<cv::Point2d>& c, cv::Size n) {
         ++lines;
     }
     return std::sqrt(ss / lines);
+}
+
+// A chessboard photographed through a known lens: 9x6 inner corners of 30 mm squares, a white
+// margin of one square, a grey room beyond; each pixel the mean of 3x3 samples, each sample's
+// ray the true lens's undistortion of its raw position, met with the board's plane.
+struct TrueLens {
+    LensModel lens;
+    std::vector<cv::Point2d> rays;  // K^-1 undistort(p) per pixel centre, row by row
+};
+
+TrueLens trueLens() {
+    TrueLens t;
+    t.lens.camera_matrix = cv::Matx33d(800, 0, 331.5, 0, 805, 244.25, 0, 0, 1);
+    t.lens.distortion = {-0.25, 0.08, 0.0008, -0.0005, 0.0};
+    t.lens.image_width = 640;
+    t.lens.image_height = 480;
+    std::vector<cv::Point2d> px;
+    for (int v = 0; v < 480; ++v)
+        for (int u = 0; u < 640; ++u) px.emplace_back(u, v);
+    const cv::Matx33d Kinv = t.lens.camera_matrix.inv();
+    for (const cv::Point2d& q : t.lens.undistortPoints(px)) {
+        const cv::Vec3d r = Kinv * cv::Vec3d(q.x, q.y, 1);
+        t.rays.emplace_back(r[0], r[1]);
+    }
+    return t;
+}
+
+cv::Mat photograph(const TrueLens& t, double ax_deg, double ay_deg, const cv::Vec3d& at) {
+    const double sq = 30, cx = 4 * sq, cy = 2.5 * sq;
+    cv::Matx33d R;
+    cv::Rodrigues(cv::Vec3d(ax_deg * CV_PI / 180, ay_deg * CV_PI / 180, 0.2), R);
+    // Board (X, Y, 0) -> camera: R (X - centre) + at; as a homography of the normalised ray.
+    const cv::Vec3d t0 = at - R * cv::Vec3d(cx, cy, 0);
+    const cv::Matx33d H(R(0, 0), R(0, 1), t0[0], R(1, 0), R(1, 1), t0[1], R(2, 0), R(2, 1), t0[2]);
+    const cv::Matx33d Hinv = H.inv();
+    cv::Mat img(480, 640, CV_8UC1);
+    for (int v = 0; v < 480; ++v)
+        for (int u = 0; u < 640; ++u) {
+            // The ray's change across the pixel, from its neighbours.
+            auto ray = [&](int uu, int vv) {
+                return t.rays[size_t(std::clamp(vv, 0, 479) * 640 + std::clamp(uu, 0, 639))];
+            };
+            const cv::Point2d r = ray(u, v), du = (ray(u + 1, v) - ray(u - 1, v)) * 0.5,
+                              dv = (ray(u, v + 1) - ray(u, v - 1)) * 0.5;
+            double sum = 0;
+            for (int i = -1; i <= 1; ++i)
+                for (int j = -1; j <= 1; ++j) {
+                    const cv::Point2d s = r + du * (i / 3.0) + dv * (j / 3.0);
+                    const cv::Vec3d b = Hinv * cv::Vec3d(s.x, s.y, 1);
+                    const double X = b[0] / b[2], Y = b[1] / b[2];
+                    double g = 140;  // the room
+                    if (X > -2 * sq && X < 10 * sq && Y > -2 * sq && Y < 7 * sq) g = 225;  // margin
+                    if (X > -sq && X < 9 * sq && Y > -sq && Y < 6 * sq)
+                        g = (int(std::floor(X / sq)) + int(std::floor(Y / sq))) % 2 ? 225 : 25;
+                    sum += g;
+                }
+            img.at<uchar>(v, u) = cv::saturate_cast<uchar>(sum / 9);
+        }
+    return img;
 }
 
 QString errorOf(const std::function<void()>& f) {
@@ -171,6 +234,69 @@ class LensCalibrationTest : public QObject {
         QVERIFY2(pin > 4 * lens, qPrintable(QString::number(pin)));
         QVERIFY2(straight < 0.12, qPrintable(QString::number(straight)));
         QVERIFY2(raw > 5 * straight, qPrintable(QString::number(raw)));
+    }
+
+    // Ground truth: views made through a known lens; the calibration finds that lens.
+    void syntheticViews_recoverTheTrueLens() {
+        const TrueLens truth = trueLens();
+        const std::vector<std::tuple<double, double, cv::Vec3d>> poses = {
+            {0, 0, {0, 0, 650}},       {25, 0, {0, 0, 700}},       {-25, 0, {-30, 20, 700}},
+            {0, 25, {40, -20, 700}},   {0, -25, {-40, 30, 700}},   {15, 20, {-90, -60, 800}},
+            {-15, -20, {90, 60, 800}}, {20, -15, {100, -70, 850}}, {-20, 15, {-100, 70, 850}}};
+        std::vector<cv::Mat> images;
+        std::vector<std::string> names;
+        for (const auto& [ax, ay, at] : poses) {
+            images.push_back(photograph(truth, ax, ay, at));
+            names.push_back("view " + std::to_string(names.size() + 1));
+        }
+        const ChessboardSpec board{{9, 6}, 30.0};
+        const LensCalibrationResult r = LensCalibration::calibrate(images, names, board);
+        const cv::Matx33d& K = r.lens.camera_matrix;
+        // Where the views saw the board: inside the hull of some view's corners.
+        std::vector<std::vector<cv::Point2f>> hulls;
+        for (const LensCalibrationView& v : r.views) {
+            std::vector<cv::Point2f> h;
+            cv::convexHull(v.corners, h);
+            hulls.push_back(h);
+        }
+        std::vector<cv::Point2d> probe;
+        for (int v = 0; v < 480; v += 12)
+            for (int u = 0; u < 640; u += 16)
+                for (const auto& h : hulls)
+                    if (cv::pointPolygonTest(h, cv::Point2f(float(u), float(v)), false) >= 0) {
+                        probe.emplace_back(u, v);
+                        break;
+                    }
+        // Undistorted by the estimate and by the truth, the points must agree up to a
+        // homography: that part (a principal point off by half a pixel, say, against a board
+        // pose turned to match) is no distortion left in the image and the camera-robot fit
+        // absorbs it; what is left over is.
+        const std::vector<cv::Point2d> est = r.lens.undistortPoints(probe);
+        const std::vector<cv::Point2d> tru = truth.lens.undistortPoints(probe);
+        const cv::Mat H = cv::findHomography(est, tru, 0);
+        std::vector<cv::Point2d> mapped;
+        cv::perspectiveTransform(est, mapped, H);
+        double worst = 0, ss = 0, worst_raw = 0;
+        for (size_t i = 0; i < probe.size(); ++i) {
+            const double d = cv::norm(mapped[i] - tru[i]);
+            worst = std::max(worst, d);
+            ss += d * d;
+            worst_raw = std::max(worst_raw, cv::norm(est[i] - tru[i]));
+        }
+        const double rms = std::sqrt(ss / double(probe.size()));
+        qInfo(
+            "%d of %zu synthetic views; rms %.4f px; fx %.2f fy %.2f cx %.2f cy %.2f (true 800 "
+            "805 331.5 244.25); undistorted points %.3f px RMS, %.3f px at worst from the "
+            "truth's up to a homography (%.3f px without), over %zu points the boards covered",
+            r.used(), images.size(), r.lens.rms_px, K(0, 0), K(1, 1), K(0, 2), K(1, 2), rms, worst,
+            worst_raw, probe.size());
+        QVERIFY(probe.size() > 500);
+        QVERIFY(r.used() >= 8);
+        QVERIFY2(r.lens.rms_px < 0.1, qPrintable(QString::number(r.lens.rms_px)));
+        QVERIFY(std::abs(K(0, 0) / 800 - 1) < 0.005 && std::abs(K(1, 1) / 805 - 1) < 0.005);
+        QVERIFY(std::abs(K(0, 2) - 331.5) < 2 && std::abs(K(1, 2) - 244.25) < 2);
+        QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+        QVERIFY2(worst_raw < 0.25, qPrintable(QString::number(worst_raw)));
     }
 
     void viewsWithoutTheBoard_areNamed_andTooFewRefused() {
