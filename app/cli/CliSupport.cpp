@@ -83,6 +83,31 @@ LensModel readLens(const std::string& path) {
     }
 }
 
+RegionOfInterest regionOfInterestOption(const CommandLine& args, const Calibration& calib) {
+    if (args.has("--roi") && args.has("--roi-polygon"))
+        throw UsageError(
+            "options --roi and --roi-polygon both give the region of interest: give one");
+    try {
+        if (args.has("--roi")) return RegionOfInterest::parseRectangle(args.value("--roi"));
+        if (args.has("--roi-polygon"))
+            return RegionOfInterest::parsePolygon(args.value("--roi-polygon"));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("option ") + (args.has("--roi") ? "--roi" : "--roi-polygon") +
+                         ": " + e.what());
+    }
+    return calib.roi;
+}
+
+cv::Mat regionOfInterestMask(const RegionOfInterest& roi, const cv::Mat& image) {
+    if (roi.isWholeImage()) return {};
+    try {
+        roi.requireInside(image.cols, image.rows);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("the region of interest: ") + e.what());
+    }
+    return roi.mask(image.cols, image.rows);
+}
+
 ModelDatabase openDatabase(const std::string& path, OpenMode mode) {
     try {
         return ModelDatabase::open(path, mode);

@@ -38,6 +38,11 @@ class CalibratedImages {
 };
 cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib);
 LensModel readLens(const std::string& path);
+// The region of interest a command looks in: --roi X,Y,W,H or --roi-polygon U1,V1,... when
+// given (UsageError for both, or a bad one), else the calibration's.
+RegionOfInterest regionOfInterestOption(const CommandLine& args, const Calibration& calib);
+// Its mask for `image` (empty for the whole image); UsageError when a vertex lies outside it.
+cv::Mat regionOfInterestMask(const RegionOfInterest& roi, const cv::Mat& image);
 // MustExist for commands that read, CreateIfMissing for those that train.
 ModelDatabase openDatabase(const std::string& path, OpenMode mode);
 // A class name as the database accepts it.

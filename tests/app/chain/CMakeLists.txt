@@ -9,4 +9,4 @@ foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest Calibra
     target_link_libraries(${t} PRIVATE visguide::calib opencv_imgcodecs opencv_imgproc)
   endif()
 endforeach()
-
+target_link_libraries(ChainLocateTest PRIVATE ${OpenCV_LIBS})
