@@ -3,8 +3,8 @@
 // with every spot where an ideal pinhole camera would have put it, to a few hundredths of a
 // pixel; the valid mask and the size check.
 #include <QtTest>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 
 #include "camera/LensUndistorter.h"
 
