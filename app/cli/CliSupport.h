@@ -3,9 +3,11 @@
 // one line that names the file and the problem.
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
 #include "calib/Calibration.h"
+#include "camera/LensUndistorter.h"
 #include "geometry/Location.h"
 #include "store/ModelDatabase.h"
 
@@ -17,8 +19,25 @@ class CommandLine;
 // missing, does not decode, is empty or over the size limit.
 cv::Mat readGreyImage(const std::string& path);
 Calibration readCalibration(const std::string& path);
-// UsageError unless the image has the size the calibration was made for.
+// UsageError unless the image has the size the calibration was made for (any size when that is
+// unknown) and the calibration's region of interest lies inside it. Also UsageError for a
+// calibration with a lens: the image is not undistorted here, use calibratedImage.
 void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib);
+// The image as the calibration sees it, the one place images meet calibrations: its size and
+// region of interest checked as requireImageMatchesCalibration does, then, when it has a
+// lens, undistorted (camera/LensUndistorter.h). A calibration without a lens returns the image.
+// For a stream of images keep one CalibratedImages: the lens's remap tables are made once.
+class CalibratedImages {
+  public:
+    explicit CalibratedImages(Calibration calib);
+    cv::Mat operator()(const cv::Mat& image) const;
+
+  private:
+    Calibration calib_;
+    std::optional<LensUndistorter> undistorter_;
+};
+cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib);
+LensModel readLens(const std::string& path);
 // The region of interest a command looks in: --roi X,Y,W,H or --roi-polygon U1,V1,... when
 // given (UsageError for both, or a bad one), else the calibration's.
 RegionOfInterest regionOfInterestOption(const CommandLine& args, const Calibration& calib);

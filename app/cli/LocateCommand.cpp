@@ -186,16 +186,17 @@ std::unique_ptr<PickPlanner> makePlanner(const CommandLine& args, const Calibrat
 
 // The many-image run: every image reported in turn, failures in their place.
 int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
-               const Calibration& calib, const RegionOfInterest& roi, const PickPlanner& planner) {
+               const CalibratedImages& calibrated, const RegionOfInterest& roi,
+               const PickPlanner& planner) {
     const bool json = args.has("--json");
     int failed = 0;
     for (long frame = 0; source.hasNext() && (max_frames < 0 || frame < max_frames); ++frame) {
         cv::Mat image, roi_mask;
         std::string label;
         try {
-            image = source.grab();
+            const cv::Mat raw = source.grab();
             label = source.lastLabel();
-            requireImageMatchesCalibration(image, calib);
+            image = calibrated(raw);  // size checked, lens undone
             roi_mask = regionOfInterestMask(roi, image);
         } catch (const std::exception& e) {
             if (label.empty()) label = source.lastLabel();
@@ -237,14 +238,15 @@ int runLocate(const CommandLine& args) {
     if (!input.source) image = readGreyImage(input.single);
     const Calibration calib = readCalibration(args.value("--calib"));
     const RegionOfInterest roi = regionOfInterestOption(args, calib);
+    const CalibratedImages calibrated(calib);  // the lens's remap tables made once
     cv::Mat roi_mask;
     if (!input.source) {
-        requireImageMatchesCalibration(image, calib);
+        image = calibrated(image);
         roi_mask = regionOfInterestMask(roi, image);
     }
     const std::unique_ptr<PickPlanner> planner = makePlanner(args, calib);
     if (input.source)
-        return locateMany(args, *input.source, input.max_frames, calib, roi, *planner);
+        return locateMany(args, *input.source, input.max_frames, calibrated, roi, *planner);
 
     PickPlan plan;
     try {

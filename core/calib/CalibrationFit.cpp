@@ -315,9 +315,11 @@ Calibration CalibrationFit::fit(const std::vector<CalibrationPair>& pairs, Calib
                                 double table_z, int image_width, int image_height,
                                 const std::string& camera_name) {
     if (!std::isfinite(table_z)) throw std::invalid_argument("table_z is not a finite number");
-    if (image_width <= 0 || image_height <= 0)
+    const bool unknown = image_width == 0 && image_height == 0;
+    if (!unknown && (image_width <= 0 || image_height <= 0))
         throw std::invalid_argument("image size " + std::to_string(image_width) + "x" +
-                                    std::to_string(image_height) + " is not positive");
+                                    std::to_string(image_height) +
+                                    " is not positive (0x0 for unknown)");
     if (image_width > limits::kMaxImageSide || image_height > limits::kMaxImageSide ||
         double(image_width) * image_height > limits::kMaxImageMegapixels * 1e6)
         throw std::invalid_argument("image size " + std::to_string(image_width) + "x" +
@@ -345,6 +347,13 @@ Calibration CalibrationFit::fit(const std::vector<CalibrationPair>& pairs, Calib
     cal.image_width = image_width;
     cal.image_height = image_height;
     cal.camera_name = camera_name;
+    // The middle of the pixels' bounding box: where the fit is supported from all sides.
+    Eigen::Vector2d lo = pairs.front().uv, hi = pairs.front().uv;
+    for (const auto& p : pairs) {
+        lo = lo.cwiseMin(p.uv);
+        hi = hi.cwiseMax(p.uv);
+    }
+    cal.pairs_centre_px = 0.5 * (lo + hi);
     cal.residuals_mm = residualsMm(cal.H_base_px, pairs);
     cal.rms_mm = rms(cal.residuals_mm);
     return cal;

@@ -1,9 +1,13 @@
 # The whole command-line chain on the sample cell (samples/cell): render, operator-here,
 # calibrate, train, teach-grasp, locate --json, models. Each test runs the built `visguide`.
-foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest CliHostileInputTest)
+# CalibratedImageTest: images meeting calibrations (unknown image size, region of interest, lens).
+foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest CliHostileInputTest CalibratedImageTest)
   visguide_add_cli_test(${t} SOURCES ${t}.cpp LABELS chain)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
+  if(t STREQUAL "CalibratedImageTest")
+    target_link_libraries(${t} PRIVATE visguide::calib opencv_imgcodecs opencv_imgproc)
+  endif()
 endforeach()
 target_link_libraries(ChainLocateTest PRIVATE ${OpenCV_LIBS})
 # CliHostileInputTest edits databases behind VisGuide's back and holds a lock on one.
