@@ -15,6 +15,7 @@
 #include "cell/PartTracker.h"
 #include "cell/PolygonGeometry.h"
 #include "grasp/GraspFrames.h"
+#include "grasp/SymmetricTurns.h"
 #include "robot/JointMotion.h"
 #include "robot/StraightMotion.h"
 #include "vision/FindResult.h"
@@ -334,12 +335,10 @@ RunReport PickingCell::run() {
         const TaughtClass& tc = *taught.at(a.class_name);
         const PlanarPose P = partPose(a, t);
         const Location X_base_part = Location::trans(P.x, P.y, cell_.table_z, P.theta_deg);
-        const int order = std::max(1, tc.model.symmetryOrder());
         const Eigen::Vector2d c = tc.shape->centroid();
         double best = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < order; ++k) {
-            const Location sym = Location::trans(c.x(), c.y(), 0) *
-                                 Location::rz(360.0 * k / order) *
+        for (const double turn_deg : symmetricTurnsDeg(tc.model.symmetryOrder())) {
+            const Location sym = Location::trans(c.x(), c.y(), 0) * Location::rz(turn_deg) *
                                  Location::trans(-c.x(), -c.y(), 0);
             const Location ideal = X_base_part * sym * tc.X_part_tool.at(static_cast<size_t>(grip));
             best = std::min(

@@ -7,7 +7,6 @@ visguide_add_core_module(grasp
     FingerPrint.cpp
     ClearGripImage.cpp
     ClearGripTest.cpp
-    GraspPlanning.cpp
     CalibrationOverloads.cpp
   DEPENDS visguide::geometry visguide::calib visguide::robot Eigen3::Eigen
           opencv_core opencv_imgproc)

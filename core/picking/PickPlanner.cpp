@@ -4,25 +4,25 @@
 #include <stdexcept>
 
 #include "grasp/GraspFrames.h"
+#include "grasp/SymmetricTurns.h"
 
 namespace visguide {
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+// A mask the segmenter doubts (the image is probably mostly part) is no evidence of free belt,
+// so no grip is clear on it: the guard the conveyor's run has (ClearGripWindow), here too.
+void distrustClearGrips(InstancePlan& plan, const std::string& doubt) {
+    const std::string reason = "not clear: the belt model is doubtful (" + doubt + ")";
+    for (GripPlan& g : plan.grips) {
+        g.clear = false;
+        g.reason = reason;
+    }
+    plan.chosen = -1;
+    plan.why_none = reason;
 }
 
-// The angles at which a part of this symmetry order looks the same.
-std::vector<double> symmetricTurnsDeg(int order) {
-    if (order == ShapeModel::kRound) {
-        std::vector<double> turns;
-        for (int k = 0; k < 12; ++k) turns.push_back(30.0 * k);
-        return turns;
-    }
-    std::vector<double> turns;
-    const int n = std::max(order, 1);
-    for (int k = 0; k < n; ++k) turns.push_back(360.0 * k / n);
-    return turns;
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -136,8 +136,11 @@ PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& roi) const {
     out.find = finder_.find(image, roi);
     const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),
                                      settings_.tolerance);
-    for (const Instance& instance : out.find.instances)
+    for (const Instance& instance : out.find.instances) {
         out.instances.push_back(planInstance(instance, clear_image));
+        if (out.segmentation.belt_doubtful)
+            distrustClearGrips(out.instances.back(), out.segmentation.belt_doubt);
+    }
     out.total_ms = msSince(t0);
     return out;
 }

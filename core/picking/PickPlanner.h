@@ -6,9 +6,9 @@
 // grip that is both clear and reachable (CF).
 //
 // Parts with rotational symmetry of order n look the same turned by 360/n: each taught grip is
-// tried at each of the n equivalent angles (grip k of the class, turn j), in that order, so the
-// operator's order of grips stays the order of preference. A round part (order 0) is tried at
-// 12 turns of 30 deg.
+// tried at each of the n equivalent angles (grip k of the class, turn j; grasp/SymmetricTurns.h),
+// in that order, so the operator's order of grips stays the order of preference.
+// Where the segmenter doubts its belt model (the image is probably mostly part), no grip is clear.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>

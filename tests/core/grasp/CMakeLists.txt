@@ -1,4 +1,3 @@
 visguide_add_test(GraspTeachingTest SOURCES GraspTeachingTest.cpp LIBS visguide::grasp LABELS grasp)
 visguide_add_test(FingerPrintTest SOURCES FingerPrintTest.cpp LIBS visguide::grasp LABELS grasp)
 visguide_add_test(ClearGripTestTest SOURCES ClearGripTestTest.cpp LIBS visguide::grasp visguide::calib opencv_imgproc LABELS grasp)
-visguide_add_test(GraspPlanningTest SOURCES GraspPlanningTest.cpp LIBS visguide::grasp visguide::robot LABELS grasp)
