@@ -169,6 +169,10 @@ Calibration parse(const std::string& yaml, const std::string& source) {
                                          "orthogonal or scaled unequally)");
         }
     }
+    if (cal.horizonCrossesImage())
+        throw std::runtime_error(
+            source + ": H_base_px's horizon crosses the " + std::to_string(cal.image_width) + "x" +
+            std::to_string(cal.image_height) + " image (pixels there map to infinity)");
     return cal;
 }
 
@@ -188,6 +192,22 @@ Eigen::Matrix2d Calibration::jacobianBasePx(const Eigen::Vector2d& uv) const {
 
 Eigen::Vector2d Calibration::imageCentre() const {
     return {0.5 * (image_width - 1), 0.5 * (image_height - 1)};
+}
+
+bool Calibration::horizonCrossesImage() const {
+    const double u1 = image_width - 0.5, v1 = image_height - 0.5;
+    double lo = 0, hi = 0;
+    bool first = true;
+    for (const Eigen::Vector2d uv : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(u1, -0.5),
+                                     Eigen::Vector2d(-0.5, v1), Eigen::Vector2d(u1, v1)}) {
+        const double w = H_base_px.row(2).dot(uv.homogeneous());
+        lo = first ? w : std::min(lo, w);
+        hi = first ? w : std::max(hi, w);
+        first = false;
+    }
+    // w is affine in (u, v): its sign over the image rectangle is decided at the corners.
+    const double scale = H_base_px.row(2).cwiseAbs().maxCoeff();
+    return !(lo * hi > 0) || std::min(std::abs(lo), std::abs(hi)) <= 1e-12 * scale;
 }
 
 double Calibration::mmPerPixel() const {

@@ -24,12 +24,12 @@ struct CalibrationPair {
 };
 
 class Calibration {
-public:
+  public:
     CalibrationModel model = CalibrationModel::Similarity;
     Eigen::Matrix3d H_base_px = Eigen::Matrix3d::Identity();  // (u, v, 1) -> (x, y, 1), any model
-    double table_z = 0;           // z of the calibrated plane in base (mm)
+    double table_z = 0;  // z of the calibrated plane in base (mm)
     int image_width = 1280, image_height = 1024;
-    double rms_mm = 0;            // RMS residual of the fit
+    double rms_mm = 0;                 // RMS residual of the fit
     std::vector<double> residuals_mm;  // per pair, in the order given
     std::string camera_name = "cam1";
 
@@ -40,8 +40,12 @@ public:
     // d(pixelToBase)/d(uv) at uv: the local linear part of the map (mm per pixel).
     Eigen::Matrix2d jacobianBasePx(const Eigen::Vector2d& uv) const;
     Eigen::Vector2d imageCentre() const;  // ((width - 1) / 2, (height - 1) / 2) in pixels
+    // True when the map's horizon (the line of pixels a homography sends to infinity) crosses
+    // the image, pixel edges included: such pixels have no place on the table, so a calibration
+    // like this is refused when fitted or loaded (issue 12). Never for similarity and affine maps.
+    bool horizonCrossesImage() const;
 
-    Location X_base_vis() const;  // to.cam[cam]
+    Location X_base_vis() const;                                  // to.cam[cam]
     Eigen::Vector2d pixelToVis(const Eigen::Vector2d& uv) const;  // mm in vis
     Eigen::Vector2d visToPixel(const Eigen::Vector2d& p_vis) const;
     // A direction in the image (deg from +u towards +v) at pixel uv, as a CCW angle in vis.
@@ -49,7 +53,8 @@ public:
     double visAngleToPixelDeg(const Eigen::Vector2d& uv, double angle_vis_deg) const;
 
     // OpenCV FileStorage YAML; save() writes a temporary file and renames it over `path`, so a
-    // failure never leaves half a file. load() throws std::runtime_error naming the file and the problem.
+    // failure never leaves half a file. load() throws std::runtime_error naming the file and the
+    // problem.
     void save(const std::string& path) const;
     static Calibration load(const std::string& path);
     // The same YAML as text (for the model database).

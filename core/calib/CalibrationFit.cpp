@@ -345,6 +345,12 @@ Calibration CalibrationFit::fit(const std::vector<CalibrationPair>& pairs, Calib
     cal.image_width = image_width;
     cal.image_height = image_height;
     cal.camera_name = camera_name;
+    if (cal.horizonCrossesImage())
+        throw std::invalid_argument("the fitted homography's horizon crosses the " +
+                                    std::to_string(image_width) + "x" +
+                                    std::to_string(image_height) +
+                                    " image: the pairs do not come from a camera looking at the "
+                                    "table");
     cal.residuals_mm = residualsMm(cal.H_base_px, pairs);
     cal.rms_mm = rms(cal.residuals_mm);
     return cal;

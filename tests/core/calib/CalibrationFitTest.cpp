@@ -237,6 +237,23 @@ class CalibrationFitTest : public QObject {
         }
     }
 
+    void fit_homographyWhoseHorizonCrossesTheImage_isRefused_issue12() {
+        Eigen::Matrix3d H;
+        H << 0.25, 0, 10, 0, 0.25, -5, 0.001, 0, -0.5;  // w = 0 at u = 500
+        std::vector<CalibrationPair> pairs;
+        for (const double u : {0.0, 100.0, 900.0, 1200.0})
+            for (const double v : {0.0, 500.0, 1000.0}) {
+                const Eigen::Vector2d uv(u, v);
+                pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
+            }
+        try {
+            CalibrationFit::fit(pairs, CalibrationModel::Homography);
+            QFAIL("fitted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("horizon crosses the 1280x1024 image"), e.what());
+        }
+    }
+
     void fit_overThePairLimitOrImageLimit_isRefused_issue12() {
         const Eigen::Matrix3d H = similarity(0.25, 20, true, 290, 128);
         std::vector<CalibrationPair> pairs;

@@ -288,6 +288,23 @@ class CalibrationTest : public QObject {
         }
     }
 
+    void load_homographyWhoseHorizonCrossesTheImage_isRefused_issue12() {
+        // w = 0.001 u - 0.5 vanishes at u = 500: those pixels have no place on the table.
+        std::string yaml = replaceLine(fitted().toYaml(), "model", "model: homography");
+        const auto at = yaml.find("data: [", yaml.find("H_base_px"));
+        yaml.replace(at, yaml.find(']', at) + 1 - at,
+                     "data: [ 1., 0., 0., 0., 1., 0., 0.001, 0., -0.5 ]");
+        try {
+            Calibration::fromYaml(yaml);
+            QFAIL("fromYaml succeeded");
+        } catch (const std::runtime_error& e) {
+            QVERIFY2(QString(e.what()).contains("horizon crosses the 1280x1024 image"), e.what());
+        }
+        // The same map on an image left of u = 500 is fine.
+        yaml = replaceLine(yaml, "image_width", "image_width: 400");
+        QVERIFY(!Calibration::fromYaml(yaml).horizonCrossesImage());
+    }
+
     void load_wrongMatrixSize_isRejected() {
         std::string yaml = fitted().toYaml();
         yaml = replaceLine(yaml, "   rows", "   rows: 1");
