@@ -2,6 +2,7 @@
 // own file (see CommandLine.h). Exit status: 0 success, 2 bad input, 1 any other failure.
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "cli/CommandLine.h"
@@ -50,6 +51,11 @@ int main(int argc, char** argv) {
         // The model database's path or content is at fault (a damaged, locked or foreign file,
         // a row that fails validation): bad input, as every command reports its other store
         // errors.
+        std::cerr << "visguide " << name << ": " << oneLine(e.what()) << "\n";
+        return 2;
+    } catch (const std::invalid_argument& e) {
+        // The engine's way of saying its input is at fault (an image too small to search, a
+        // value out of range): bad input, whichever command let it through.
         std::cerr << "visguide " << name << ": " << oneLine(e.what()) << "\n";
         return 2;
     } catch (const std::exception& e) {

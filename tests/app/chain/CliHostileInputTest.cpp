@@ -179,6 +179,11 @@ class CliHostileInputTest : public QObject {
                      QByteArray::number(300 + 0.25 * (i % 1280)) + "," +
                      QByteArray::number(0.25 * (i / 1280)) + "\n";
         writeFile(p("pairs-100001.csv"), pairs);
+        a = QStringList{"calibrate", "--pairs",        samplesCell() + "/calib_pairs.csv",
+                        "--out",     p("cal-2x2.yml"), "--image-size",
+                        "2,2"};
+        VG_OK(r, a);
+        writeFile(p("2x2.pgm"), QByteArray("P5\n2 2\n255\n") + QByteArray(4, char(100)));
         QDir(dir_.path()).mkdir("folder");
         QFile::link(p("db.db"), p("db-link.db"));
         QVERIFY(::link(qPrintable(p("db.db")), qPrintable(p("db-hard.db"))) == 0);
@@ -303,6 +308,10 @@ class CliHostileInputTest : public QObject {
             << cmd(QString("calibrate --pairs %1 --out %2 --image-size 20000,20000")
                        .arg(samplesCell() + "/calib_pairs.csv", p("out.yml")))
             << "over the limit of 100 megapixels";
+        QTest::newRow("locate: a 2x2 image and its calibration")
+            << cmd(QString("locate --db %1 --calib %2 --image %3")
+                       .arg(db, p("cal-2x2.yml"), p("2x2.pgm")))
+            << "too small";
         // 4. Outputs aimed at inputs.
         QTest::newRow("export: onto its own database")
             << cmd(QString("models export TE %1 --db %1").arg(db)) << "is the same file as --db";
