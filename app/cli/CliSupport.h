@@ -19,6 +19,11 @@ cv::Mat readGreyImage(const std::string& path);
 Calibration readCalibration(const std::string& path);
 // UsageError unless the image has the size the calibration was made for.
 void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib);
+// The region of interest a command looks in: --roi X,Y,W,H or --roi-polygon U1,V1,... when
+// given (UsageError for both, or a bad one), else the calibration's.
+RegionOfInterest regionOfInterestOption(const CommandLine& args, const Calibration& calib);
+// Its mask for `image` (empty for the whole image); UsageError when a vertex lies outside it.
+cv::Mat regionOfInterestMask(const RegionOfInterest& roi, const cv::Mat& image);
 // MustExist for commands that read, CreateIfMissing for those that train.
 ModelDatabase openDatabase(const std::string& path, OpenMode mode);
 // UsageError when writing `output` would overwrite `input`: the same file (same device and

@@ -145,6 +145,29 @@ Calibration parse(const std::string& yaml, const std::string& source) {
         cal.residuals_mm.push_back(v);
     }
 
+    const cv::FileNode roinode = fs["roi_polygon"];
+    if (!roinode.empty() && !roinode.isNone()) {
+        if (!roinode.isSeq())
+            throw std::runtime_error(source + ": key 'roi_polygon' is not a sequence");
+        std::vector<double> v;
+        for (const cv::FileNode& item : roinode) {
+            if (!item.isReal() && !item.isInt())
+                throw std::runtime_error(source + ": key 'roi_polygon' holds a non-number");
+            v.push_back(static_cast<double>(item));
+        }
+        if (v.size() % 2 != 0)
+            throw std::runtime_error(source + ": key 'roi_polygon' holds " +
+                                     std::to_string(v.size()) + " numbers, not U,V pairs");
+        std::vector<cv::Point2d> polygon;
+        for (size_t i = 0; i + 1 < v.size(); i += 2) polygon.emplace_back(v[i], v[i + 1]);
+        try {
+            cal.roi = RegionOfInterest(polygon);
+            cal.roi.requireInside(cal.image_width, cal.image_height);
+        } catch (const std::invalid_argument& e) {
+            throw std::runtime_error(source + ": key 'roi_polygon': " + e.what());
+        }
+    }
+
     const Eigen::Matrix3d& M = cal.H_base_px;
     const double scale = M.norm();
     if (!(std::abs(M.determinant()) > 1e-12 * scale * scale * scale))
@@ -198,8 +221,8 @@ bool Calibration::horizonCrossesImage() const {
     const double u1 = image_width - 0.5, v1 = image_height - 0.5;
     double lo = 0, hi = 0;
     bool first = true;
-    for (const Eigen::Vector2d uv : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(u1, -0.5),
-                                     Eigen::Vector2d(-0.5, v1), Eigen::Vector2d(u1, v1)}) {
+    for (const Eigen::Vector2d& uv : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(u1, -0.5),
+                                      Eigen::Vector2d(-0.5, v1), Eigen::Vector2d(u1, v1)}) {
         const double w = H_base_px.row(2).dot(uv.homogeneous());
         lo = first ? w : std::min(lo, w);
         hi = first ? w : std::max(hi, w);
@@ -267,6 +290,12 @@ std::string Calibration::toYaml() const {
     fs << "H_base_px" << H;
     fs << "rms_mm" << rms_mm;
     fs << "residuals_mm" << residuals_mm;
+    if (!roi.isWholeImage()) {
+        fs.writeComment("Region of interest: polygon vertices u1, v1, u2, v2, ... in pixels");
+        std::vector<double> flat;
+        for (const cv::Point2d& p : roi.polygon()) flat.insert(flat.end(), {p.x, p.y});
+        fs << "roi_polygon" << flat;
+    }
     // Derived, for a reader of the file; load() recomputes them from H_base_px.
     fs.writeComment(
         "Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, "

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/RegionOfInterest.h"
 #include "geometry/Location.h"
 
 namespace visguide {
@@ -32,6 +33,8 @@ class Calibration {
     double rms_mm = 0;                 // RMS residual of the fit
     std::vector<double> residuals_mm;  // per pair, in the order given
     std::string camera_name = "cam1";
+    // The part of the view that is belt or table (YAML key roi_polygon; absent = whole image).
+    RegionOfInterest roi;
 
     Eigen::Vector2d pixelToBase(const Eigen::Vector2d& uv) const;
     Eigen::Vector2d baseToPixel(const Eigen::Vector2d& xy) const;

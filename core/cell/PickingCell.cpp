@@ -174,12 +174,13 @@ RunReport PickingCell::run() {
         const TrackInfo& ti = info[id];
         const Grip& grip =
             taught.at(tracker.find(id)->class_name)->grips.at(static_cast<size_t>(ti.grip));
+        const double scale = tracker.find(id)->scale;
         const Location X_obj_tool = gripTrans(grip.gs);
         auto approach = [&](double time) {
             const Location X_vis_C = tracker.predict(id, encoderTravel(time));
             return (X_base_vis *
                     instanceObjectFrame(grip.gs, X_vis_C.translation().head<2>(),
-                                        X_vis_C.headingDeg()) *
+                                        X_vis_C.headingDeg(), scale) *
                     X_obj_tool)
                 .shift(0, 0, cfg.approach_height_mm);
         };
@@ -277,8 +278,9 @@ RunReport PickingCell::run() {
             const bool whole = cell_.camera.contains(uv, margin);
             const Eigen::Vector2d p_vis_C = calib.pixelToVis(uv);
             const double theta = calib.pixelAngleToVisDeg(uv, inst.angle_deg);
-            Sighting s{inst.model, Location::trans(p_vis_C.x(), p_vis_C.y(), 0, theta), travel, k,
-                       whole};
+            Sighting s{inst.model, Location::trans(p_vis_C.x(), p_vis_C.y(), 0, theta),
+                       travel,     k,
+                       whole,      inst.scale};
             const int id = tracker.update(s);
             TrackInfo& ti = info[id];
             const Track* tr = tracker.find(id);
@@ -412,10 +414,10 @@ RunReport PickingCell::run() {
             const TaughtClass& tc = *taught.at(tr.class_name);
             const Grip& grip = tc.grips.at(static_cast<size_t>(ti.grip));
             const Location X_obj_tool = gripTrans(grip.gs);
-            auto X_vis_obj = [&, id = id](double time) {
+            auto X_vis_obj = [&, id = id, scale = tr.scale](double time) {
                 const Location X_vis_C = tracker.predict(id, encoderTravel(time));
                 return instanceObjectFrame(grip.gs, X_vis_C.translation().head<2>(),
-                                           X_vis_C.headingDeg());
+                                           X_vis_C.headingDeg(), scale);
             };
             // Execute: move to the approach point, servo down with the belt, close.
             JointVector q_app;

@@ -74,6 +74,11 @@ class PickPlanner {
                 PickSettings settings = {});
 
     PickPlan plan(const cv::Mat& image) const;
+    // The same inside a region of interest (CV_8U of the image's size, non-zero inside; empty =
+    // the whole image): segmentation, search and the clear-grip test see only the inside, and a
+    // finger over the outside is out of view. Throws std::invalid_argument for a roi of another
+    // size or type, or one too small to fit the belt in.
+    PickPlan plan(const cv::Mat& image, const cv::Mat& roi) const;
 
     // The plan for one instance found in an image already prepared for the clear-grip test.
     InstancePlan planInstance(const Instance& instance, const ClearGripImage& clear_image) const;

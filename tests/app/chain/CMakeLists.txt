@@ -7,3 +7,4 @@ foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest CliHost
 endforeach()
 # CliHostileInputTest edits databases behind VisGuide's back and holds a lock on one.
 target_link_libraries(CliHostileInputTest PRIVATE SQLite::SQLite3)
+target_link_libraries(ChainLocateTest PRIVATE ${OpenCV_LIBS})

@@ -257,7 +257,7 @@ class CalibrationFitTest : public QObject {
     void fit_overThePairLimitOrImageLimit_isRefused_issue12() {
         const Eigen::Matrix3d H = similarity(0.25, 20, true, 290, 128);
         std::vector<CalibrationPair> pairs;
-        for (const Eigen::Vector2d uv :
+        for (const Eigen::Vector2d& uv :
              {Eigen::Vector2d(0, 0), Eigen::Vector2d(1279, 0), Eigen::Vector2d(0, 1023)})
             pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
         QVERIFY_EXCEPTION_THROWN(

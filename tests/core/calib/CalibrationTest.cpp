@@ -65,6 +65,42 @@ std::string replaceLine(std::string yaml, const std::string& key, const std::str
     return yaml.replace(at, end - at, line);
 }
 
+// A calibration file exactly as `visguide calibrate --pairs samples/cell/calib_pairs.csv` wrote it
+// before regions of interest, lenses and unknown image sizes: it must keep loading unchanged.
+const char* const kFileOfBefore = R"(%YAML:1.0
+---
+# VisGuide camera-robot calibration, the paper's to.cam[cam]. H_base_px maps pixels (u, v, 1) to base mm (x, y, 1).
+camera_name: cam1
+model: similarity
+image_width: 1280
+image_height: 1024
+table_z: 0.
+H_base_px: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 2.4999512139650948e-01, -6.0785178190093096e-06,
+       2.9013350189443759e+02, -6.0785178190127790e-06,
+       -2.4999512139650945e-01, 1.2787704127667114e+02, 0., 0., 1. ]
+rms_mm: 1.5856068146236364e-02
+residuals_mm: [ 2.0870218126420877e-02, 1.3254322593050158e-02,
+    1.4634778615767133e-02, 1.5497997701076557e-03,
+    1.2558842953492038e-02, 1.0400835571692711e-02,
+    2.7097041050729923e-02, 5.9069111767451393e-03,
+    1.2767827625440532e-02, 1.9478734371279578e-02,
+    6.8841112356251124e-03, 2.0596707943381226e-02,
+    9.0152977943274981e-03, 1.8445147068448065e-02,
+    6.3465624629619787e-03, 1.5431736351881687e-02,
+    2.9164507269661178e-02, 1.5554984739557557e-02,
+    1.0892522223261390e-02, 7.2673023105800554e-03,
+    1.9359873540179439e-02, 1.7762352321760863e-02 ]
+# Derived from H_base_px (not read back): X_base_vis as V+ x, y, z, yaw, pitch, roll
+X_base_vis: [ 2.9013350189443759e+02, 1.2787704127667114e+02, 0., 0., 0.,
+    -1.3931208525604780e-03 ]
+mm_per_px: 2.4999512147040767e-01
+reflected: 1
+)";
+
 }  // namespace
 
 class CalibrationTest : public QObject {
@@ -186,6 +222,58 @@ class CalibrationTest : public QObject {
         QCOMPARE(loaded.residuals_mm, in.residuals_mm);
         // Only the file itself is left behind, no temporary.
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
+    }
+
+    void fileOfBefore_loadsUnchanged() {
+        const Calibration cal = Calibration::fromYaml(kFileOfBefore);
+        QCOMPARE(cal.model, CalibrationModel::Similarity);
+        QCOMPARE(cal.image_width, 1280);
+        QCOMPARE(cal.image_height, 1024);
+        QCOMPARE(cal.H_base_px(0, 2), 2.9013350189443759e+02);
+        QCOMPARE(cal.residuals_mm.size(), size_t{22});
+        QVERIFY(cal.roi.isWholeImage());
+        QVERIFY(std::abs(cal.mmPerPixel() - 2.4999512147040767e-01) < 1e-15);
+        // Written again, it is the same file (nothing new is added for a calibration of before).
+        QCOMPARE(QString::fromStdString(cal.toYaml()), QString(kFileOfBefore));
+    }
+
+    void roi_roundTripsThroughYaml() {
+        Calibration in = fitted();
+        in.roi = visguide::RegionOfInterest::parsePolygon("10,12.5,1200,20,1279,1023,0,1000");
+        const std::string yaml = in.toYaml();
+        QVERIFY(yaml.find("roi_polygon:") != std::string::npos);
+        const Calibration out = Calibration::fromYaml(yaml);
+        QVERIFY(out.roi == in.roi);
+        QVERIFY(Calibration::fromYaml(fitted().toYaml()).roi.isWholeImage());
+    }
+
+    void roi_badInFile_isRefusedNamingTheKey_data() {
+        QTest::addColumn<QString>("line");
+        QTest::addColumn<QString>("fragment");
+        QTest::newRow("not a sequence") << "roi_polygon: 5"
+                                        << "key 'roi_polygon' is not a sequence";
+        QTest::newRow("a word") << "roi_polygon: [ 0, 0, 10, x, 5, 5 ]"
+                                << "holds a non-number";
+        QTest::newRow("odd count") << "roi_polygon: [ 0, 0, 10, 0, 5 ]"
+                                   << "not U,V pairs";
+        QTest::newRow("two vertices") << "roi_polygon: [ 0, 0, 10, 0 ]"
+                                      << "at least 3 vertices";
+        QTest::newRow("crossing") << "roi_polygon: [ 0, 0, 10, 10, 10, 0, 0, 10 ]"
+                                  << "cross";
+        QTest::newRow("outside the image") << "roi_polygon: [ 0, 0, 1300, 0, 5, 5 ]"
+                                           << "vertex 2 (1300, 0) is outside the 1280x1024 image";
+    }
+    void roi_badInFile_isRefusedNamingTheKey() {
+        QFETCH(QString, line);
+        QFETCH(QString, fragment);
+        const std::string yaml = std::string(kFileOfBefore) + line.toStdString() + "\n";
+        try {
+            Calibration::fromYaml(yaml);
+            QFAIL("fromYaml succeeded");
+        } catch (const std::runtime_error& e) {
+            QVERIFY2(QString(e.what()).contains(fragment), e.what());
+            QVERIFY2(QString(e.what()).contains("roi_polygon"), e.what());
+        }
     }
 
     void yaml_isOpenCvFileStorage() {
