@@ -5,6 +5,6 @@ foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest CliHost
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
 endforeach()
+target_link_libraries(ChainLocateTest PRIVATE ${OpenCV_LIBS})
 # CliHostileInputTest edits databases behind VisGuide's back and holds a lock on one.
 target_link_libraries(CliHostileInputTest PRIVATE SQLite::SQLite3)
-target_link_libraries(ChainLocateTest PRIVATE ${OpenCV_LIBS})
