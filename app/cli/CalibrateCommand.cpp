@@ -22,6 +22,8 @@ int runCalibrate(const CommandLine& args) {
     // Every argument is checked before the pairs are read, so no bad flag costs a fit.
     const std::string pairs_path = args.value("--pairs");
     const std::string out_path = args.value("--out");
+    requireDistinctFiles(out_path, "--out", pairs_path, "--pairs");
+    if (args.has("--lens")) requireDistinctFiles(out_path, "--out", args.value("--lens"), "--lens");
     CalibrationModel model = CalibrationModel::Similarity;
     try {
         model = calibrationModelFromString(args.valueOr("--model", "similarity"));

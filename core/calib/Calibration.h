@@ -60,6 +60,11 @@ class Calibration {
     // and for a similarity or affine map without either (its scale is the same everywhere)
     // pixel (0, 0). std::logic_error for a homography with neither.
     Eigen::Vector2d imageCentre() const;
+    // True when the map's horizon (the line of pixels a homography sends to infinity) crosses
+    // the image, pixel edges included: such pixels have no place on the table, so a calibration
+    // like this is refused when fitted or loaded (issue 12). Never for similarity and affine maps,
+    // nor where the image size is unknown.
+    bool horizonCrossesImage() const;
 
     Location X_base_vis() const;                                  // to.cam[cam]
     Eigen::Vector2d pixelToVis(const Eigen::Vector2d& uv) const;  // mm in vis

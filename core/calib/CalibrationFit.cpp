@@ -354,6 +354,21 @@ Calibration CalibrationFit::fit(const std::vector<CalibrationPair>& pairs, Calib
         hi = hi.cwiseMax(p.uv);
     }
     cal.pairs_centre_px = 0.5 * (lo + hi);
+    if (cal.horizonCrossesImage())
+        throw std::invalid_argument("the fitted homography's horizon crosses the " +
+                                    std::to_string(image_width) + "x" +
+                                    std::to_string(image_height) +
+                                    " image: the pairs do not come from a camera looking at the "
+                                    "table");
+    // Without an image size, the pixels the pairs span must all have a place on the table.
+    if (!cal.imageSizeKnown() && model == CalibrationModel::Homography) {
+        int positive = 0;
+        for (const auto& p : pairs) positive += cal.H_base_px.row(2).dot(p.uv.homogeneous()) > 0;
+        if (positive != 0 && positive != static_cast<int>(pairs.size()))
+            throw std::invalid_argument(
+                "the fitted homography's horizon crosses the pixels of the pairs: the pairs do "
+                "not come from a camera looking at the table");
+    }
     cal.residuals_mm = residualsMm(cal.H_base_px, pairs);
     cal.rms_mm = rms(cal.residuals_mm);
     return cal;

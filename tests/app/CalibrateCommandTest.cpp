@@ -341,6 +341,19 @@ class CalibrateCommandTest : public QObject {
                  c.csv.isNull() ? 0 : 1);
     }
 
+    void outEqualToPairs_isRefusedAndThePairsKept() {
+        QTemporaryDir dir;
+        const QString pairs = dir.filePath("pairs.csv");
+        const QByteArray csv = QByteArray::fromStdString(CalibrationPairsCsv::format(gridPairs()));
+        writeText(pairs, csv);
+        const Run r = runVisguide({"calibrate", "--pairs", pairs, "--out", pairs});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.count('\n') == 1, qPrintable(r.err));
+        QFile f(pairs);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), csv);
+    }
+
     void badInput_leavesExistingCalibrationUntouched() {
         QTemporaryDir dir;
         const QString pairs = dir.filePath("pairs.csv"), cal_path = dir.filePath("cal.yml");

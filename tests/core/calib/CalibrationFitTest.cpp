@@ -264,10 +264,35 @@ class CalibrationFitTest : public QObject {
         }
     }
 
+    void fit_homographyWhoseHorizonCrossesTheImage_isRefused_issue12() {
+        Eigen::Matrix3d H;
+        H << 0.25, 0, 10, 0, 0.25, -5, 0.001, 0, -0.5;  // w = 0 at u = 500
+        std::vector<CalibrationPair> pairs;
+        for (const double u : {0.0, 100.0, 900.0, 1200.0})
+            for (const double v : {0.0, 500.0, 1000.0}) {
+                const Eigen::Vector2d uv(u, v);
+                pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
+            }
+        try {
+            CalibrationFit::fit(pairs, CalibrationModel::Homography, 0, 1280, 1024);
+            QFAIL("fitted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("horizon crosses the 1280x1024 image"), e.what());
+        }
+        // With no image size, the pairs' own pixels lie on both sides of the horizon.
+        try {
+            CalibrationFit::fit(pairs, CalibrationModel::Homography);
+            QFAIL("fitted without an image size");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains("horizon crosses the pixels of the pairs"),
+                     e.what());
+        }
+    }
+
     void fit_overThePairLimitOrImageLimit_isRefused_issue12() {
         const Eigen::Matrix3d H = similarity(0.25, 20, true, 290, 128);
         std::vector<CalibrationPair> pairs;
-        for (const Eigen::Vector2d uv :
+        for (const Eigen::Vector2d& uv :
              {Eigen::Vector2d(0, 0), Eigen::Vector2d(1279, 0), Eigen::Vector2d(0, 1023)})
             pairs.push_back({uv, (H * uv.homogeneous()).hnormalized()});
         QVERIFY_EXCEPTION_THROWN(
