@@ -76,7 +76,7 @@ struct RunInstance {
     int grip = 0;  // 1-based number of the chosen grip, 0 when none
     int turn = 0;
     std::optional<Location> pick;  // x_n^0 of the chosen grip
-    QString why;   // when none: the first grip's reason (which finger covers what, or unreachable)
+    QString why;  // when none: the first grip's reason (which finger covers what, or unreachable)
     QVector<RunGripTry> tried;
 };
 
@@ -87,7 +87,7 @@ struct ClassSummary {
 
 class StudioSession : public QObject {
     Q_OBJECT
-public:
+  public:
     // Opens (creating if needed) the model database at db_path and builds the sample cell.
     explicit StudioSession(const QString& db_path, QObject* parent = nullptr);
     ~StudioSession() override;
@@ -171,8 +171,13 @@ public:
     QVector<RunInstance> lastRun() const { return run_; }
 
     void notify(const QString& text) { emit message(text); }
+    // A refusal the views found (a location that does not parse): to the status bar and log.
+    void refuse(const QString& why) {
+        emit refused(why);
+        emit message(why);
+    }
 
-signals:
+  signals:
     void sceneChanged();
     void imageChanged();
     void robotMoved();
@@ -188,7 +193,7 @@ signals:
     void refused(const QString& why);
     void message(const QString& text);
 
-private:
+  private:
     void refreshImage();
     void refreshClearGrip();
     void setStep(TeachStep s);

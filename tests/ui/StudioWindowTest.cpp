@@ -2,6 +2,7 @@
 // the main window over the simulated sample cell, QSignalSpy on the session, the database checked
 // on disk. Screenshots of every page go to VISGUIDE_BINARY_DIR/screenshots/ for review.
 #include <QAbstractItemModelTester>
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -26,6 +27,7 @@
 #include "widgets/CalibrationPage.h"
 #include "widgets/CameraView.h"
 #include "widgets/GripperPanel.h"
+#include "widgets/JogKeyGate.h"
 #include "widgets/MainWindow.h"
 #include "widgets/ModelLibraryWidget.h"
 #include "widgets/RunPage.h"
@@ -64,9 +66,11 @@ class StudioWindowTest : public QObject {
         b->setCurrentIndex(b->findData(mm));
         QCOMPARE(w_->teachBox()->stepSize(), mm);
     }
-    bool indicatorGreen() const { return w_->gripperPanel()->clearIndicator()->property("clear").toBool(); }
+    bool indicatorGreen() const {
+        return w_->gripperPanel()->clearIndicator()->property("clear").toBool();
+    }
 
-private slots:
+  private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's
         QVERIFY(dir_.isValid());
@@ -91,13 +95,16 @@ private slots:
         QVERIFY(w_->teachFlow()->nextLabel()->text().contains("Jog"));
 
         // MOVE above it, tool along the strip, then jog down with the teach box keys.
-        typeMove(QStringLiteral("%1, %2, 150, 0, 180, 180").arg(placed.x, 0, 'f', 3).arg(placed.y, 0, 'f', 3));
+        typeMove(QStringLiteral("%1, %2, 150, 0, 180, 180")
+                     .arg(placed.x, 0, 'f', 3)
+                     .arg(placed.y, 0, 'f', 3));
         QVERIFY(qAbs(s_->here().translation().z() - 150) < 1e-6);
         setStep(10.0);
         press(Qt::Key_PageDown, 3);
         setStep(1.0);
         press(Qt::Key_PageDown, 8);
-        QVERIFY2(qAbs(s_->here().translation().z() - 112) < 1e-6, qPrintable(QString::number(s_->here().translation().z())));
+        QVERIFY2(qAbs(s_->here().translation().z() - 112) < 1e-6,
+                 qPrintable(QString::number(s_->here().translation().z())));
         QVERIFY(w_->teachBox()->locationLabel()->text().contains("112.00"));
 
         // CLOSE: CLOSEI / OPENI / CLOSEI.
@@ -120,7 +127,7 @@ private slots:
         // the optical axis) shifts it. The bound is that parallax plus a pixel.
         QVERIFY2(std::hypot(shown[0], shown[1]) < 0.75,
                  qPrintable(QStringLiteral("x_off %1 y_off %2").arg(shown[0]).arg(shown[1])));
-        QVERIFY(qAbs(shown[3] - 2.0) < 0.05);                    // 2 mm above the table
+        QVERIFY(qAbs(shown[3] - 2.0) < 0.05);  // 2 mm above the table
         shot("teach-clear");
 
         // Teach grip.
@@ -131,7 +138,8 @@ private slots:
         QCOMPARE(s_->teachStep(), TeachStep::Done);
 
         // Stored, on disk, with what was displayed.
-        const ModelDatabase db = ModelDatabase::open(dir_.filePath("models.db").toStdString(), OpenMode::MustExist);
+        const ModelDatabase db =
+            ModelDatabase::open(dir_.filePath("models.db").toStdString(), OpenMode::MustExist);
         const auto rec = db.loadClass("LIG");
         QVERIFY(rec.has_value());
         QCOMPARE(int(rec->grips.size()), 1);
@@ -147,10 +155,109 @@ private slots:
         shot("teach-done");
     }
 
+    // Issue 13: a key must never move the robot unless the operator is in the teach box or the
+    // camera view (or has switched "jog keys everywhere" on); every other widget keeps its keys.
+    void keys_outsideTeachBoxAndCameraView_doNotMoveRobot_issue13() {
+        w_->showPage("library");
+        QTreeView* tree = w_->library()->view();
+        QVERIFY(tree->model()->rowCount() >= 1);
+        tree->setCurrentIndex(tree->model()->index(0, 0));
+        tree->setFocus();
+        QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(tree));
+        JogKeyGate* gate = w_->teachBox()->jogKeys();
+        QVERIFY(!gate->isLive());
+        QCOMPARE(w_->jogKeysIndicator()->property("live").toBool(), false);
+        QCOMPARE(w_->teachBox()->jogKeysIndicator()->property("live").toBool(), false);
+
+        const auto q0 = s_->joints();
+        const bool closed0 = s_->gripperClosed();
+        const auto here0 = s_->ptRob();
+        QSignalSpy moved(s_.get(), &StudioSession::robotMoved);
+        QSignalSpy gripper(s_.get(), &StudioSession::gripperStateChanged);
+        const QModelIndex before = tree->currentIndex();
+        QTest::keyClick(tree, Qt::Key_Down);  // the tree's own key: the selection moves
+        QVERIFY(tree->currentIndex() != before);
+        for (Qt::Key k :
+             {Qt::Key_Up, Qt::Key_PageDown, Qt::Key_PageUp, Qt::Key_Comma, Qt::Key_Period,
+              Qt::Key_Left, Qt::Key_Right, Qt::Key_Space, Qt::Key_H, Qt::Key_S})
+            QTest::keyClick(tree, k);
+        QCOMPARE(moved.count(), 0);
+        QCOMPARE(gripper.count(), 0);
+        QVERIFY(s_->joints() == q0);
+        QCOMPARE(s_->gripperClosed(), closed0);
+        QCOMPARE(s_->ptRob().has_value(), here0.has_value());
+
+        // A focused button keeps Space: it is clicked, the gripper is not toggled.
+        tree->setCurrentIndex(QModelIndex());  // so that Rename has nothing to do
+        QPushButton* button = w_->library()->renameButton();
+        button->setFocus();
+        QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(button));
+        QSignalSpy clicked(button, &QPushButton::clicked);
+        QTest::keyClick(button, Qt::Key_Space);
+        QCOMPARE(clicked.count(), 1);
+        QTest::keyClick(button, Qt::Key_Right);
+        QCOMPARE(gripper.count(), 0);
+        QCOMPARE(moved.count(), 0);
+        QVERIFY(s_->joints() == q0);
+
+        // The MOVE line edit of the teach box keeps its keys too: typing never jogs.
+        QLineEdit* edit = w_->teachBox()->moveEdit();
+        edit->setFocus();
+        QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(edit));
+        QVERIFY(!gate->isLive());
+        QTest::keyClicks(edit, "1, 2");
+        QTest::keyClick(edit, Qt::Key_Left);
+        QTest::keyClick(edit, Qt::Key_PageDown);
+        QCOMPARE(edit->text(), QStringLiteral("1, 2"));
+        QCOMPARE(moved.count(), 0);
+        QCOMPARE(gripper.count(), 0);
+        edit->clear();
+
+        // The camera view with focus: the keys are live, shown so, and an arrow jogs.
+        w_->teachBox()->modeBox()->setCurrentIndex(0);
+        setStep(1.0);
+        w_->cameraView()->setFocus();
+        QTRY_VERIFY(gate->isLive());
+        QCOMPARE(w_->jogKeysIndicator()->property("live").toBool(), true);
+        QCOMPARE(w_->teachBox()->jogKeysIndicator()->property("live").toBool(), true);
+        QVERIFY(w_->jogKeysIndicator()->isVisible());
+        const double x0 = s_->here().translation().x();
+        QTest::keyClick(w_->cameraView(), Qt::Key_Right);
+        QCOMPARE(moved.count(), 1);
+        QVERIFY(qAbs(s_->here().translation().x() - x0 - 1.0) < 1e-6);
+        QVERIFY(s_->joints() != q0);
+
+        // So does the teach box itself, once clicked (its buttons take no focus of their own).
+        tree->setFocus();
+        QTRY_VERIFY(!gate->isLive());
+        QTest::mouseClick(w_->teachBox()->jogButton(0, false), Qt::LeftButton);
+        QTRY_VERIFY(gate->isLive());
+        QCOMPARE(moved.count(), 2);
+        QVERIFY(qAbs(s_->here().translation().x() - x0) < 1e-6);
+
+        // "Jog keys everywhere": live on the focused button too, off again when switched off.
+        button->setFocus();
+        QTRY_VERIFY(!gate->isLive());
+        QTest::mouseClick(w_->teachBox()->jogKeysToggle(), Qt::LeftButton);
+        QVERIFY(gate->everywhere());
+        QVERIFY(gate->isLive());
+        QTest::keyClick(button, Qt::Key_Right);
+        QCOMPARE(moved.count(), 3);
+        QTest::mouseClick(w_->teachBox()->jogKeysToggle(), Qt::LeftButton);
+        QVERIFY(!gate->everywhere());
+        button->setFocus();
+        QTRY_VERIFY(!gate->isLive());
+        QTest::keyClick(button, Qt::Key_Left);
+        QCOMPARE(moved.count(), 3);
+        w_->cameraView()->setFocus();
+        w_->showPage("teach");
+    }
+
     void teach_fingerOntoNeighbour_turnsRed() {
         // The sample LIG at the image centre (30 deg) with the COIN above it (+y).
         const Eigen::Vector2d c = s_->calibration().pixelToBase(s_->calibration().imageCentre());
-        typeMove(QStringLiteral("%1, %2, 112, 0, 180, 150").arg(c.x(), 0, 'f', 3).arg(c.y(), 0, 'f', 3));
+        typeMove(
+            QStringLiteral("%1, %2, 112, 0, 180, 150").arg(c.x(), 0, 'f', 3).arg(c.y(), 0, 'f', 3));
         QVERIFY2(indicatorGreen(), qPrintable(s_->clearGrip().reason));
         w_->teachBox()->modeBox()->setCurrentIndex(0);
         setStep(10.0);
@@ -158,7 +265,8 @@ private slots:
         QVERIFY(!indicatorGreen());
         QCOMPARE(w_->gripperPanel()->clearIndicator()->text(), QStringLiteral("NOT CLEAR"));
         double minBackground = 1;
-        for (const auto& f : s_->clearGrip().fingers) minBackground = std::min(minBackground, f.background);
+        for (const auto& f : s_->clearGrip().fingers)
+            minBackground = std::min(minBackground, f.background);
         QVERIFY(minBackground < 0.95);
         QVERIFY(!w_->gripperPanel()->teachButton()->isEnabled());
         // The view draws the overlay finger red too.
@@ -167,8 +275,12 @@ private slots:
         QVERIFY(!fingers[0].clear || !fingers[1].clear);
         // The reason names the red finger as the panel numbers it: from 1.
         const int red = !fingers[0].clear ? 1 : 2;
-        QVERIFY2(s_->clearGrip().reason.startsWith(QStringLiteral("finger %1 ").arg(red)), qPrintable(s_->clearGrip().reason));
-        QVERIFY(w_->gripperPanel()->findChild<QLabel*>("fingerFractions")->text().contains(QStringLiteral("finger %1 covers").arg(red)));
+        QVERIFY2(s_->clearGrip().reason.startsWith(QStringLiteral("finger %1 ").arg(red)),
+                 qPrintable(s_->clearGrip().reason));
+        QVERIFY(w_->gripperPanel()
+                    ->findChild<QLabel*>("fingerFractions")
+                    ->text()
+                    .contains(QStringLiteral("finger %1 covers").arg(red)));
         shot("teach-blocked");
     }
 
@@ -186,7 +298,8 @@ private slots:
     void library_renameDeleteUndo_andBadImport() {
         w_->showPage("library");
         ModelLibraryWidget* lib = w_->library();
-        QAbstractItemModelTester tester(lib->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester tester(lib->model(),
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
         QCOMPARE(lib->model()->rowCount(), 1);
         QCOMPARE(lib->model()->rowCount(lib->model()->index(0, 0)), 1);  // grip 1 under LIG
 
@@ -234,7 +347,7 @@ private slots:
         QSignalSpy progress(page->job(), &CalibrationJob::progress);
         QSignalSpy done(page->job(), &CalibrationJob::finished);
         QTest::mouseClick(page->runButton(), Qt::LeftButton);
-        QVERIFY(page->job()->isRunning());          // the GUI thread is free meanwhile
+        QVERIFY(page->job()->isRunning());  // the GUI thread is free meanwhile
         QVERIFY(page->cancelButton()->isEnabled());
         QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
         QVERIFY(done.first().first().toBool());
@@ -247,7 +360,8 @@ private slots:
         QCOMPARE(page->progressBar()->maximum(), 15);
         QCOMPARE(page->progressBar()->value(), page->progressBar()->maximum());
         QCOMPARE(page->residualTable()->rowCount(), 12);
-        for (int r = 0; r < 12; ++r) QVERIFY(page->residualTable()->item(r, 4)->text().toDouble() < 0.2);
+        for (int r = 0; r < 12; ++r)
+            QVERIFY(page->residualTable()->item(r, 4)->text().toDouble() < 0.2);
         QVERIFY(page->summaryLabel()->text().contains("RMS"));
         QSignalSpy changed(s_.get(), &StudioSession::calibrationChanged);
         QTest::mouseClick(page->acceptButton(), Qt::LeftButton);
@@ -328,8 +442,11 @@ private slots:
         QCOMPARE(progress.last().at(0).toInt(), 3);
         QVERIFY2(ticks >= 10, qPrintable(QString::number(ticks)));
         const BatchCounters& c = page->batch()->counters();
-        qInfo("batch: %d scenes, %d parts, %d located, %d picked, %d no clear grip, %d unreachable, %.0f ms/scene",
-              c.scenes, c.parts, c.located, c.picked, c.no_clear_grip, c.unreachable, c.ms / c.scenes);
+        qInfo(
+            "batch: %d scenes, %d parts, %d located, %d picked, %d no clear grip, %d unreachable, "
+            "%.0f ms/scene",
+            c.scenes, c.parts, c.located, c.picked, c.no_clear_grip, c.unreachable,
+            c.ms / c.scenes);
         QCOMPARE(c.scenes, 3);
         QVERIFY(c.parts >= 3 * 6);  // 6 apart per scene, plus the touching ones that fit
         QVERIFY(c.located > 0 && c.located <= c.parts + 3);

@@ -51,7 +51,8 @@ void CameraView::zoomOut() { setZoom(scale_ / 1.25, rect().center()); }
 void CameraView::fitToWindow() {
     if (image_.isNull() || width() <= 0 || height() <= 0) return;
     scale_ = std::min(double(width()) / image_.width(), double(height()) / image_.height());
-    offset_ = QPointF((width() - image_.width() * scale_) / 2, (height() - image_.height() * scale_) / 2);
+    offset_ =
+        QPointF((width() - image_.width() * scale_) / 2, (height() - image_.height() * scale_) / 2);
     fitted_ = true;
     update();
 }
@@ -81,7 +82,10 @@ void CameraView::paintEvent(QPaintEvent*) {
         p.drawImage(QPointF(0, 0), overlay_.segmentation);
     p.restore();
 
-    // Overlays are drawn in widget space so that line widths and text stay readable at any zoom.
+    // Overlays are drawn in widget space so that line widths and text stay readable at any zoom,
+    // and only over the picture: nothing lands in the letterbox around it.
+    const QRectF picture(offset_, QSizeF(image_.width() * scale_, image_.height() * scale_));
+    p.setClipRect(picture.intersected(QRectF(rect())));
     p.setRenderHint(QPainter::Antialiasing);
     auto axis = [&](QPointF uv, double angle_deg, double len_px) {
         const double a = qDegreesToRadians(angle_deg);
@@ -94,7 +98,8 @@ void CameraView::paintEvent(QPaintEvent*) {
             p.drawLine(c + QPointF(-5, 0), c + QPointF(5, 0));
             p.drawLine(c + QPointF(0, -5), c + QPointF(0, 5));
             p.setPen(QPen(QColor(255, 200, 0), 1.0, Qt::DashLine));
-            p.drawLine(axis(b.uv_C, b.mia_deg + 180, b.length_px), axis(b.uv_C, b.mia_deg, b.length_px));
+            p.drawLine(axis(b.uv_C, b.mia_deg + 180, b.length_px),
+                       axis(b.uv_C, b.mia_deg, b.length_px));
             p.setPen(QPen(QColor(255, 200, 0), 1.5));
             p.drawText(c + QPointF(6, -6), QStringLiteral("C"));
         }
@@ -117,20 +122,48 @@ void CameraView::paintEvent(QPaintEvent*) {
         }
     }
     if (layers_.testFlag(Fingerprints)) {
-        for (const auto& f : overlay_.fingers) {
+        // The tool centre: the midpoint of the fingers. Each finger's number (from 1, as the
+        // gripper panel counts) and background share go on its far side from there, clear of the
+        // part's C mark between the fingers.
+        QPointF centre;
+        for (const auto& f : overlay_.fingers) centre += f.corners_px.boundingRect().center();
+        if (!overlay_.fingers.isEmpty()) centre /= overlay_.fingers.size();
+        const QPointF centreW = pixelToWidget(centre);
+        for (int i = 0; i < overlay_.fingers.size(); ++i) {
+            const auto& f = overlay_.fingers[i];
             QPolygonF poly;
             for (const QPointF& uv : f.corners_px) poly << pixelToWidget(uv);
-            const QColor col = !f.visible ? QColor(160, 160, 160) : f.clear ? QColor(0, 200, 0) : QColor(230, 30, 30);
+            const QColor col = !f.visible ? QColor(160, 160, 160)
+                               : f.clear  ? QColor(0, 200, 0)
+                                          : QColor(230, 30, 30);
             QColor fill = col;
             fill.setAlpha(70);
             p.setPen(QPen(col, 2));
             p.setBrush(fill);
             p.drawPolygon(poly);
             p.setBrush(Qt::NoBrush);
+            const QPointF mid = poly.boundingRect().center();
+            QPointF out = mid - centreW;
+            const double len = std::hypot(out.x(), out.y());
+            out = len > 1e-6 ? out / len : QPointF(0, -1);
+            const double reach =
+                0.5 * std::hypot(poly.boundingRect().width(), poly.boundingRect().height());
+            const QPointF at = mid + out * (reach + 10);
+            QString text = QString::number(i + 1);
             if (f.background >= 0)
-                p.drawText(poly.boundingRect().topRight() + QPointF(4, 0),
-                           QStringLiteral("%1%").arg(f.background * 100.0, 0, 'f', 1));
+                text += QStringLiteral("  %1%").arg(f.background * 100.0, 0, 'f', 1);
+            const QRectF box = p.fontMetrics().boundingRect(text).adjusted(-3, -1, 3, 1);
+            const QRectF where(at - QPointF(box.width() / 2, box.height() / 2), box.size());
+            p.fillRect(where, QColor(0, 0, 0, 140));
+            p.setPen(col.lighter(130));
+            p.drawText(where, Qt::AlignCenter, text);
         }
+    }
+    p.setClipping(false);
+    if (hasFocus() && keysLive_) {  // the jog keys act here
+        p.setPen(QPen(QColor(255, 179, 0), 3));
+        p.setBrush(Qt::NoBrush);
+        p.drawRect(QRectF(rect()).adjusted(1.5, 1.5, -1.5, -1.5));
     }
 }
 
@@ -166,8 +199,24 @@ void CameraView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void CameraView::mouseReleaseEvent(QMouseEvent* e) {
-    if (dragging_ && !dragged_ && e->button() == Qt::LeftButton) emit pixelClicked(widgetToPixel(e->localPos()), e->modifiers());
+    if (dragging_ && !dragged_ && e->button() == Qt::LeftButton)
+        emit pixelClicked(widgetToPixel(e->localPos()), e->modifiers());
     dragging_ = false;
+}
+
+void CameraView::setKeysLive(bool live) {
+    keysLive_ = live;
+    update();
+}
+
+void CameraView::focusInEvent(QFocusEvent* e) {
+    QWidget::focusInEvent(e);
+    update();
+}
+
+void CameraView::focusOutEvent(QFocusEvent* e) {
+    QWidget::focusOutEvent(e);
+    update();
 }
 
 void CameraView::resizeEvent(QResizeEvent*) {
@@ -176,11 +225,18 @@ void CameraView::resizeEvent(QResizeEvent*) {
 
 void CameraView::keyPressEvent(QKeyEvent* e) {
     switch (e->key()) {
-    case Qt::Key_Plus:
-    case Qt::Key_Equal: zoomIn(); break;
-    case Qt::Key_Minus: zoomOut(); break;
-    case Qt::Key_0: fitToWindow(); break;
-    default: QWidget::keyPressEvent(e);
+        case Qt::Key_Plus:
+        case Qt::Key_Equal:
+            zoomIn();
+            break;
+        case Qt::Key_Minus:
+            zoomOut();
+            break;
+        case Qt::Key_0:
+            fitToWindow();
+            break;
+        default:
+            QWidget::keyPressEvent(e);
     }
 }
 

@@ -9,7 +9,7 @@ namespace visguide::ui {
 
 class CameraView : public QWidget {
     Q_OBJECT
-public:
+  public:
     enum Layer { Segmentation = 0x1, Blobs = 0x2, Instances = 0x4, Fingerprints = 0x8 };
     Q_DECLARE_FLAGS(Layers, Layer)
 
@@ -34,13 +34,16 @@ public:
     QPointF pixelToWidget(QPointF uv) const;
 
     QSize sizeHint() const override { return {640, 512}; }
+    // Whether the pendant's keys act now: the view frames itself in amber when they do and it
+    // has focus, so the operator sees where the arrows go.
+    void setKeysLive(bool live);
 
-signals:
+  signals:
     void cursorPixel(QPointF uv, bool inside);
     void pixelClicked(QPointF uv, Qt::KeyboardModifiers modifiers);
     void layersChanged();
 
-protected:
+  protected:
     void paintEvent(QPaintEvent*) override;
     void wheelEvent(QWheelEvent*) override;
     void mousePressEvent(QMouseEvent*) override;
@@ -48,17 +51,20 @@ protected:
     void mouseReleaseEvent(QMouseEvent*) override;
     void resizeEvent(QResizeEvent*) override;
     void keyPressEvent(QKeyEvent*) override;
+    void focusInEvent(QFocusEvent*) override;
+    void focusOutEvent(QFocusEvent*) override;
 
-private:
+  private:
     QImage image_;
     CameraOverlay overlay_;
     Layers layers_ = Layers(Segmentation | Blobs | Instances | Fingerprints);
     double scale_ = 0.5;
-    QPointF offset_;  // widget position of the image's top-left corner
+    QPointF offset_;      // widget position of the image's top-left corner
     bool fitted_ = true;  // follow the window size until the operator zooms or pans
     bool dragging_ = false;
     bool dragged_ = false;
     QPoint lastMouse_;
+    bool keysLive_ = false;
 };
 
 }  // namespace visguide::ui

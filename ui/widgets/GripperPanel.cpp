@@ -27,7 +27,8 @@ QDoubleSpinBox* mmBox(const char* name, double lo, double hi) {
 }
 }  // namespace
 
-GripperPanel::GripperPanel(StudioSession* session, QWidget* parent) : QWidget(parent), session_(session) {
+GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
+    : QWidget(parent), session_(session) {
     auto* layout = new QVBoxLayout(this);
 
     auto* params = new QGroupBox(tr("Gripper"));
@@ -81,12 +82,12 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent) : QWidget(pa
     layout->addLayout(cf);
     teach_ = new QPushButton(tr("Teach grip"));
     teach_->setObjectName("teachGripButton");
-    teach_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     layout->addWidget(teach_);
     layout->addStretch();
 
     for (auto* b : {width_, height_, opening_, margin_})
-        connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &GripperPanel::pushSettings);
+        connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                &GripperPanel::pushSettings);
     connect(fingers_, qOverload<int>(&QSpinBox::valueChanged), this, &GripperPanel::pushSettings);
     connect(class_->lineEdit(), &QLineEdit::editingFinished, this,
             [this] { session_->setCurrentClass(class_->currentText().trimmed()); });

@@ -2,8 +2,8 @@
 // MainWindow: VisGuide Studio's frame. The camera view in the centre; the teach flow, teach box
 // and gripper panel (Fig. 7) docked beside it; the model library, calibration and run pages
 // docked below; the conveyor page (a run played live) docked under the camera view, hidden until
-// asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo), View (overlays, zoom, docks).
-// Window layout and overlay choices persist in QSettings.
+// asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo),
+// View (overlays, zoom, docks). Window layout and overlay choices persist in QSettings.
 #include <QMainWindow>
 
 class QDockWidget;
@@ -23,7 +23,7 @@ class TeachFlowWidget;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(StudioSession* session, QWidget* parent = nullptr);
 
     CameraView* cameraView() const { return view_; }
@@ -35,14 +35,16 @@ public:
     RunPage* runPage() const { return run_; }
     ConveyorPage* conveyorPage() const { return conveyor_; }
     QLabel* cursorLabel() const { return cursor_; }
+    QLabel* jogKeysIndicator() const { return jogIndicator_; }
     // Brings a docked page to the front: "teach", "library", "calibration", "run", "conveyor".
     void showPage(const QString& name);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* e) override;
 
-private:
-    QDockWidget* addDock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
+  private:
+    QDockWidget* addDock(const QString& title, const QString& name, QWidget* w,
+                         Qt::DockWidgetArea area);
     void buildMenus();
     void restoreSettings();
     void saveSettings() const;
@@ -64,6 +66,7 @@ private:
     QDockWidget* conveyorDock_;
     QDockWidget* flowDock_;
     QLabel* cursor_;
+    QLabel* jogIndicator_;
 };
 
 }  // namespace visguide::ui
