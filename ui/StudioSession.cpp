@@ -51,14 +51,22 @@ QPolygonF toPolygon(const FingerQuad& q) {
 
 QString tupleText(const LocationTuple& t) {
     return QStringLiteral("%1, %2, %3, %4, %5, %6")
-        .arg(t.x, 0, 'f', 2).arg(t.y, 0, 'f', 2).arg(t.z, 0, 'f', 2)
-        .arg(t.yaw, 0, 'f', 2).arg(t.pitch, 0, 'f', 2).arg(t.roll, 0, 'f', 2);
+        .arg(t.x, 0, 'f', 2)
+        .arg(t.y, 0, 'f', 2)
+        .arg(t.z, 0, 'f', 2)
+        .arg(t.yaw, 0, 'f', 2)
+        .arg(t.pitch, 0, 'f', 2)
+        .arg(t.roll, 0, 'f', 2);
 }
 }  // namespace
 
 StudioSession::StudioSession(const QString& db_path, QObject* parent)
-    : QObject(parent), db_path_(db_path), cell_(std::make_unique<StudioCell>()), undo_(new QUndoStack(this)) {
-    db_ = std::make_unique<ModelDatabase>(ModelDatabase::open(ss(db_path), OpenMode::CreateIfMissing));
+    : QObject(parent),
+      db_path_(db_path),
+      cell_(std::make_unique<StudioCell>()),
+      undo_(new QUndoStack(this)) {
+    db_ = std::make_unique<ModelDatabase>(
+        ModelDatabase::open(ss(db_path), OpenMode::CreateIfMissing));
     safe_ = StudioCell::safeLocation();
     applyGripper(gripper_);
     // to.cam[cam]: the one stored with the database, else measured now with the robot.
@@ -94,7 +102,8 @@ QStringList StudioSession::partClassNames() const {
 
 // --- the cell ------------------------------------------------------------------------------
 
-int StudioSession::placePart(const QString& shape_name, double x_mm, double y_mm, double theta_deg) {
+int StudioSession::placePart(const QString& shape_name, double x_mm, double y_mm,
+                             double theta_deg) {
     int id = 0;
     try {
         id = cell_->scene->addPart(samplePart(ss(shape_name)), PlanarPose{x_mm, y_mm, theta_deg});
@@ -103,6 +112,7 @@ int StudioSession::placePart(const QString& shape_name, double x_mm, double y_mm
         return 0;
     }
     run_.clear();
+    pt_rob_.reset();
     emit sceneChanged();
     refreshImage();
     setStep(TeachStep::JogToGrasp);
@@ -115,7 +125,8 @@ int StudioSession::placePartInView(const QString& shape_name, double theta_deg) 
     const Eigen::Vector2d c = shape->centroid();
     const Eigen::Vector2d p_base_centre = calib_.pixelToBase(calib_.imageCentre());
     const double a = theta_deg * M_PI / 180.0;
-    const Eigen::Vector2d rc(std::cos(a) * c.x() - std::sin(a) * c.y(), std::sin(a) * c.x() + std::cos(a) * c.y());
+    const Eigen::Vector2d rc(std::cos(a) * c.x() - std::sin(a) * c.y(),
+                             std::sin(a) * c.x() + std::cos(a) * c.y());
     return placePart(shape_name, p_base_centre.x() - rc.x(), p_base_centre.y() - rc.y(), theta_deg);
 }
 
@@ -136,8 +147,9 @@ void StudioSession::loadSampleCell() {
     cell_->scene->addPart(samplePart("COIN"), PlanarPose{centre.x() - 20, centre.y() + 28, 0});
     cell_->scene->addPart(samplePart("TE"), PlanarPose{centre.x() + 75, centre.y() - 60, 120});
     try {
+        // The tool starts in view, above the strip, so the fingerprints are there from the start.
         cell_->robot->openi();
-        cell_->robot->move(safe_);
+        cell_->robot->move(startLocation());
     } catch (const std::exception& e) {
         emit refused(e.what());
     }
@@ -193,7 +205,8 @@ void StudioSession::refreshImage() {
 
 CameraOverlay StudioSession::overlay() const {
     CameraOverlay o;
-    if (!mask_.empty()) o.segmentation = ImageConvert::maskToOverlay(mask_, QColor(40, 110, 255, 90));
+    if (!mask_.empty())
+        o.segmentation = ImageConvert::maskToOverlay(mask_, QColor(40, 110, 255, 90));
     if (!mask_.empty()) {
         Segmentation seg;
         seg.mask = mask_;
@@ -203,9 +216,13 @@ CameraOverlay StudioSession::overlay() const {
             o.blobs.push_back({QPointF(b.uv_C.x, b.uv_C.y), b.mia_deg, std::sqrt(b.area) * 0.8});
     }
     for (const RunInstance& r : run_)
-        o.instances.push_back({r.uv, r.angle_px_deg,
-                               QStringLiteral("%1 %2%3").arg(r.model).arg(r.score, 0, 'f', 2).arg(r.grip ? QStringLiteral(" grip %1").arg(r.grip) : QStringLiteral(" no grip")),
-                               r.grip > 0});
+        o.instances.push_back(
+            {r.uv, r.angle_px_deg,
+             QStringLiteral("%1 %2%3")
+                 .arg(r.model)
+                 .arg(r.score, 0, 'f', 2)
+                 .arg(r.grip ? QStringLiteral(" grip %1").arg(r.grip) : QStringLiteral(" no grip")),
+             r.grip > 0});
     for (const FingerCheck& f : clear_.fingers)
         o.fingers.push_back({f.corners_px, f.clear, f.visible, f.background});
     return o;
@@ -226,6 +243,22 @@ QPointF StudioSession::baseToPixel(QPointF xy) const {
 
 Location StudioSession::here() const { return cell_->robot->here(); }
 
+Location StudioSession::startLocation() const {
+    const Eigen::Vector2d centre = calib_.pixelToBase(calib_.imageCentre());
+    return Location::trans(centre.x(), centre.y(), 150, 0, 180, 180);
+}
+
+void StudioSession::robotMovedByOperator() {
+    // pt.rob is where the gripper closed on the part: a motion after HERE makes it stale.
+    if (step_ == TeachStep::MoveAway) {
+        pt_rob_.reset();
+        setStep(TeachStep::RecordHere);
+        emit message(tr("The tool moved after HERE: press HERE again at the grasp (step 4)."));
+    } else if (step_ == TeachStep::Done && !closed_) {
+        setStep(TeachStep::JogToGrasp);
+    }
+}
+
 std::array<double, 4> StudioSession::joints() const {
     const JointVector q = cell_->robot->joints();
     return {q(0), q(1), q(2), q(3)};
@@ -244,6 +277,7 @@ bool StudioSession::jog(JogMode mode, int axis, double step) {
         emit message(tr("Jog refused: %1").arg(e.what()));
         return false;
     }
+    robotMovedByOperator();
     emit robotMoved();
     refreshClearGrip();
     return true;
@@ -257,6 +291,7 @@ bool StudioSession::moveTo(const Location& X_base_tool) {
         emit message(tr("Move refused: %1").arg(e.what()));
         return false;
     }
+    robotMovedByOperator();
     emit robotMoved();
     refreshClearGrip();
     return true;
@@ -284,6 +319,11 @@ void StudioSession::toggleGripper() {
             cell_->robot->openi();
             closed_ = false;
             emit message(tr("OPENI"));
+            // HERE wants the gripper closed on the part: back to step 3.
+            if (step_ == TeachStep::RecordHere || step_ == TeachStep::MoveAway) {
+                pt_rob_.reset();
+                setStep(TeachStep::CloseGripper);
+            }
         } else {
             // The paper's step 3: close, open and close again so that the part centres between
             // the fingers instead of being dragged.
@@ -292,7 +332,9 @@ void StudioSession::toggleGripper() {
             cell_->robot->closei();
             closed_ = true;
             emit message(tr("CLOSEI, OPENI, CLOSEI"));
-            if (step_ == TeachStep::JogToGrasp || step_ == TeachStep::CloseGripper) setStep(TeachStep::RecordHere);
+            if (step_ == TeachStep::JogToGrasp || step_ == TeachStep::CloseGripper ||
+                step_ == TeachStep::Done)
+                setStep(TeachStep::RecordHere);
         }
     } catch (const std::exception& e) {
         emit refused(e.what());
@@ -303,21 +345,55 @@ void StudioSession::toggleGripper() {
 
 Location StudioSession::recordHere() {
     pt_rob_ = here();
+    if (!closed_) {
+        // V+ records it all the same; the teach flow waits for the gripper (step 3).
+        emit message(
+            tr("HERE pt.rob = %1, with the gripper open: CLOSE it first (step 3), then HERE.")
+                .arg(qs(pt_rob_->toString(2))));
+        return *pt_rob_;
+    }
     emit message(tr("HERE pt.rob = %1").arg(qs(pt_rob_->toString(2))));
+    if (step_ == TeachStep::RecordHere) setStep(TeachStep::MoveAway);
     return *pt_rob_;
+}
+
+QString StudioSession::teachBlocker() const {
+    if (class_.trimmed().isEmpty()) return tr("Name the class before teaching a grip.");
+    if (step_ == TeachStep::PlacePart) return tr("Place a part first (step 1).");
+    if (!closed_) return tr("Close the gripper on the part first (step 3: CLOSE).");
+    if (!pt_rob_ || step_ != TeachStep::MoveAway)
+        return tr("Press HERE at the grasp first (step 4).");
+    if (!clear_.clear || !clear_.gs)
+        return tr("The clear-grip test is not ok here: %1")
+            .arg(clear_.reason.isEmpty() ? tr("no part under the tool") : clear_.reason);
+    return {};
 }
 
 // --- the gripper -----------------------------------------------------------------------------
 
+QVector<int> StudioSession::supportedFingerCounts() {
+    // The clear-grip test (fingerprintsInVis) and the robot's ParallelGripper model a parallel
+    // two-finger gripper only.
+    return {2};
+}
+
 void StudioSession::changeGripper(const GripperSettings& s) {
     if (s == gripper_) return;
+    if (!supportedFingerCounts().contains(s.fingers)) {
+        emit refused(tr("A %1-finger gripper is not supported: the clear-grip test and the robot "
+                        "model know a parallel two-finger gripper.")
+                         .arg(s.fingers));
+        emit gripperSettingsChanged();  // the panel shows the settings in use again
+        return;
+    }
     undo_->push(new ChangeGripperCommand(this, gripper_, s));
 }
 
 void StudioSession::applyGripper(const GripperSettings& s) {
     gripper_ = s;
     try {
-        cell_->robot->setGripperOpening(std::min(s.opening_mm, cell_->robot->gripper().maxStroke()));
+        cell_->robot->setGripperOpening(
+            std::min(s.opening_mm, cell_->robot->gripper().maxStroke()));
     } catch (const std::exception& e) {
         emit refused(e.what());
     }
@@ -330,7 +406,8 @@ static Grip gripFrom(const GripperSettings& s, const GraspStyle& gs) {
     Grip g;
     g.gs = gs;
     g.opening_mm = s.opening_mm;
-    g.fingers.assign(size_t(std::max(0, s.fingers)), FingerShape{s.finger_width_mm, s.finger_height_mm});
+    g.fingers.assign(size_t(std::max(0, s.fingers)),
+                     FingerShape{s.finger_width_mm, s.finger_height_mm});
     g.safety_margin_mm = s.safety_margin_mm;
     return g;
 }
@@ -362,8 +439,8 @@ void StudioSession::refreshClearGrip() {
         }
     }
     try {
-        const Eigen::Vector2d p_vis_C = under ? calib_.pixelToVis({under->uv_C.x, under->uv_C.y})
-                                              : calib_.pixelToVis(uv_G);
+        const Eigen::Vector2d p_vis_C =
+            under ? calib_.pixelToVis({under->uv_C.x, under->uv_C.y}) : calib_.pixelToVis(uv_G);
         const GraspTeaching teach = teachGraspStyle(calib_, pt_rob, p_vis_C);
         const Grip grip = gripFrom(gripper_, teach.gs);
         const Location X_vis_obj = teachObjectFrame(teach.gs, p_vis_C);
@@ -410,20 +487,16 @@ void StudioSession::setCurrentClass(const QString& name) {
 
 bool StudioSession::teachGrip() {
     const QString cls = class_.trimmed();
-    if (cls.isEmpty()) {
-        emit refused(tr("Name the class before teaching a grip."));
-        return false;
-    }
-    if (!clear_.clear || !clear_.gs) {
-        emit refused(tr("The clear-grip test is not ok here: %1").arg(clear_.reason.isEmpty() ? tr("no part under the tool") : clear_.reason));
+    if (const QString why = teachBlocker(); !why.isEmpty()) {
+        emit refused(why);
+        emit message(why);
         return false;
     }
     QStringList trace;
     SimulatedController& robot = *cell_->robot;
     try {
-        // 4. HERE pt.rob
-        setStep(TeachStep::RecordHere);
-        const Location pt_rob = recordHere();
+        // 4. HERE pt.rob, recorded by the operator's HERE.
+        const Location pt_rob = *pt_rob_;
         trace << tr("4.  HERE pt.rob = %1").arg(qs(pt_rob.toString(2)));
         // 5. OPENI, DEPARTS 100, MOVE safe -- the camera must see the part alone.
         setStep(TeachStep::MoveAway);
@@ -432,9 +505,13 @@ bool StudioSession::teachGrip() {
         const double room = robot.model().z_mm.max - robot.joints()(2);
         robot.departs(std::min(100.0, std::max(0.0, room - 0.5)));
         robot.move(safe_);
-        trace << tr("5.  OPENI; DEPARTS %1; MOVE safe").arg(std::min(100.0, std::max(0.0, room - 0.5)), 0, 'f', 1);
+        trace << tr("5.  OPENI; DEPARTS %1; MOVE safe")
+                     .arg(std::min(100.0, std::max(0.0, room - 0.5)), 0, 'f', 1);
         emit gripperStateChanged(false);
         emit robotMoved();
+        // 6-7 need only pt.rob and to.cam[cam]; 8 is the picture.
+        setStep(TeachStep::VisionPoint);
+        setStep(TeachStep::DecomposePt);
         // 8. VPICTURE; VLOCATE: the blob's C, null orientation.
         setStep(TeachStep::Locate);
         const cv::Mat img = cell_->grab();
@@ -475,11 +552,16 @@ bool StudioSession::teachGrip() {
                 }
             }
             if (!inst || bd > 10)
-                throw std::runtime_error("the part under the gripper is not an instance of the stored class \"" + ss(cls) +
-                                         "\"; choose its class or a new name");
+                throw std::runtime_error(
+                    "the part under the gripper is not an instance of the stored class \"" +
+                    ss(cls) + "\"; choose its class or a new name");
             model_angle_vis = calib_.pixelAngleToVisDeg({inst->u, inst->v}, inst->angle_deg);
             trace << tr("    located as %1 (score %2) at u %3, v %4, angle %5 px-deg")
-                         .arg(cls).arg(inst->score, 0, 'f', 2).arg(inst->u, 0, 'f', 1).arg(inst->v, 0, 'f', 1).arg(inst->angle_deg, 0, 'f', 1);
+                         .arg(cls)
+                         .arg(inst->score, 0, 'f', 2)
+                         .arg(inst->u, 0, 'f', 1)
+                         .arg(inst->v, 0, 'f', 1)
+                         .arg(inst->angle_deg, 0, 'f', 1);
         } else {
             cv::Mat single = img.clone();
             const int belt = int(cv::mean(img, seg.mask == 0)[0]);
@@ -496,18 +578,30 @@ bool StudioSession::teachGrip() {
             model_json = model.toJson();
             const cv::Point2d o = model.trainedOrigin();
             model_angle_vis = calib_.pixelAngleToVisDeg({o.x, o.y}, model.trainedAngleDeg());
-            trace << tr("    new class %1: model trained from this blob (symmetry %2)").arg(cls).arg(model.symmetryOrder());
+            trace << tr("    new class %1: model trained from this blob (symmetry %2)")
+                         .arg(cls)
+                         .arg(model.symmetryOrder());
         }
         // 6-7, 9-12: pt.vis, arr.pt, vis.loc, arr.c, grip.par, rot_rz, Gs_m.
-        setStep(TeachStep::Compute);
+        for (TeachStep st :
+             {TeachStep::DecomposeC, TeachStep::Offsets, TeachStep::Height, TeachStep::Rotation})
+            setStep(st);
         const GraspTeaching t = teachGraspStyle(calib_, pt_rob, p_vis_C, model_angle_vis);
-        trace << tr("6.  to.cam[cam] : pt.vis = pt.rob;  pt.vis = %1").arg(qs(t.pt_vis.toString(2)));
+        trace
+            << tr("6.  to.cam[cam] : pt.vis = pt.rob;  pt.vis = %1").arg(qs(t.pt_vis.toString(2)));
         trace << tr("7.  DECOMPOSE arr.pt[] = %1").arg(tupleText(t.arr_pt));
-        trace << tr("8.  VLOCATE vis.loc = %1  (C at u %2, v %3)").arg(qs(t.vis_loc.toString(2))).arg(uv_C.x(), 0, 'f', 2).arg(uv_C.y(), 0, 'f', 2);
+        trace << tr("8.  VLOCATE vis.loc = %1  (C at u %2, v %3)")
+                     .arg(qs(t.vis_loc.toString(2)))
+                     .arg(uv_C.x(), 0, 'f', 2)
+                     .arg(uv_C.y(), 0, 'f', 2);
         trace << tr("9.  DECOMPOSE arr.c[] = %1").arg(tupleText(t.arr_c));
-        trace << tr("10. x_off = %1, y_off = %2").arg(t.gs.x_off, 0, 'f', 2).arg(t.gs.y_off, 0, 'f', 2);
+        trace << tr("10. x_off = %1, y_off = %2")
+                     .arg(t.gs.x_off, 0, 'f', 2)
+                     .arg(t.gs.y_off, 0, 'f', 2);
         trace << tr("11. z_off = %1").arg(t.gs.z_off, 0, 'f', 2);
-        trace << tr("12. grip.par = %1; rot_rz = %2; rz_off = %3").arg(qs(t.grip_par.toString(2)), qs(t.rot_rz.toString(2))).arg(t.gs.rz_off, 0, 'f', 2);
+        trace << tr("12. grip.par = %1; rot_rz = %2; rz_off = %3")
+                     .arg(qs(t.grip_par.toString(2)), qs(t.rot_rz.toString(2)))
+                     .arg(t.gs.rz_off, 0, 'f', 2);
         // Store: Gs_m with FGP_m, the next grip of the class.
         setStep(TeachStep::Store);
         Grip grip = gripFrom(gripper_, t.gs);
@@ -518,8 +612,12 @@ bool StudioSession::teachGrip() {
         trace_ = trace;
         emit gripTaught(cls, cmd->gripNumber());
         emit message(tr("Taught grip %1 of %2: x_off %3, y_off %4, rz_off %5, z_off %6")
-                         .arg(cmd->gripNumber()).arg(cls)
-                         .arg(t.gs.x_off, 0, 'f', 2).arg(t.gs.y_off, 0, 'f', 2).arg(t.gs.rz_off, 0, 'f', 2).arg(t.gs.z_off, 0, 'f', 2));
+                         .arg(cmd->gripNumber())
+                         .arg(cls)
+                         .arg(t.gs.x_off, 0, 'f', 2)
+                         .arg(t.gs.y_off, 0, 'f', 2)
+                         .arg(t.gs.rz_off, 0, 'f', 2)
+                         .arg(t.gs.z_off, 0, 'f', 2));
         setStep(TeachStep::Done);
     } catch (const std::exception& e) {
         trace << tr("FAILED: %1").arg(e.what());
@@ -527,6 +625,7 @@ bool StudioSession::teachGrip() {
         emit refused(tr("Teaching failed: %1").arg(e.what()));
         emit message(tr("Teaching failed: %1").arg(e.what()));
         emit robotMoved();
+        pt_rob_.reset();
         setStep(TeachStep::JogToGrasp);
         emit teachStepChanged(step_);
         return false;
@@ -548,7 +647,9 @@ QVector<ClassSummary> StudioSession::classes() const {
     return out;
 }
 
-bool StudioSession::hasClass(const QString& name) const { return db_->loadClass(ss(name)).has_value(); }
+bool StudioSession::hasClass(const QString& name) const {
+    return db_->loadClass(ss(name)).has_value();
+}
 
 void StudioSession::renameClass(const QString& from, const QString& to) {
     undo_->push(new RenameClassCommand(this, from, to));
@@ -575,7 +676,8 @@ bool StudioSession::exportClass(const QString& name, const QString& file, QStrin
 
 bool StudioSession::importClass(const QString& file, QString* error) {
     try {
-        const std::string name = ClassExchange::importClass(*db_, ss(file), ImportPolicy::FailIfExists);
+        const std::string name =
+            ClassExchange::importClass(*db_, ss(file), ImportPolicy::FailIfExists);
         emit message(tr("Imported class \"%1\".").arg(qs(name)));
     } catch (const std::exception& e) {
         if (error) *error = qs(e.what());
@@ -587,7 +689,8 @@ bool StudioSession::importClass(const QString& file, QString* error) {
 
 bool StudioSession::openDatabase(const QString& path, QString* error) {
     try {
-        auto db = std::make_unique<ModelDatabase>(ModelDatabase::open(ss(path), OpenMode::CreateIfMissing));
+        auto db = std::make_unique<ModelDatabase>(
+            ModelDatabase::open(ss(path), OpenMode::CreateIfMissing));
         db_ = std::move(db);
         db_path_ = path;
     } catch (const std::exception& e) {
@@ -648,8 +751,10 @@ QVector<RunInstance> StudioSession::locateAll() {
     try {
         const PickPlanner planner(calib_, classes, StudioPicking::settings(*cell_->robot));
         const PickPlan plan = planner.plan(cell_->grab());
-        for (const InstancePlan& ip : plan.instances) run_.push_back(StudioPicking::toRunInstance(ip));
-        emit message(tr("Located %1 instance(s) in %2 ms.").arg(run_.size()).arg(plan.total_ms, 0, 'f', 0));
+        for (const InstancePlan& ip : plan.instances)
+            run_.push_back(StudioPicking::toRunInstance(ip));
+        emit message(
+            tr("Located %1 instance(s) in %2 ms.").arg(run_.size()).arg(plan.total_ms, 0, 'f', 0));
     } catch (const std::exception& e) {
         emit message(tr("Run failed: %1").arg(e.what()));
     }

@@ -129,13 +129,18 @@ class StudioSession : public QObject {
     // The paper's CLOSEI / OPENI / CLOSEI as one action when open, OPENI when closed.
     void toggleGripper();
     bool gripperClosed() const { return closed_; }
-    Location recordHere();  // HERE pt.rob
+    // HERE pt.rob; it ticks step 4 when the gripper is closed on the part (step 3 done).
+    Location recordHere();
+    // Where the tool starts: in view, above the sample strip.
+    Location startLocation() const;
     std::optional<Location> ptRob() const { return pt_rob_; }
 
     // --- the gripper panel ----------------------------------------------------------------
     GripperSettings gripper() const { return gripper_; }
-    // Through ChangeGripperCommand so that it can be undone.
+    // Through ChangeGripperCommand so that it can be undone; a finger count the engine does not
+    // support is refused in one line.
     void changeGripper(const GripperSettings& s);
+    static QVector<int> supportedFingerCounts();
     void applyGripper(const GripperSettings& s);  // what the command calls
     ClearGripState clearGrip() const { return clear_; }
 
@@ -143,9 +148,12 @@ class StudioSession : public QObject {
     TeachStep teachStep() const { return step_; }
     QString currentClass() const { return class_; }
     void setCurrentClass(const QString& name);
-    // Steps 4-12 and the store: HERE, move away, locate, compute, then TeachGripCommand.
-    // Returns false with a message when the clear-grip test or a step fails.
+    // Steps 5-12 and the store: move away, locate, compute, then TeachGripCommand, from the
+    // operator's HERE with the gripper closed. Returns false with a one-line message when a step
+    // before it is not done, the clear-grip test or a step fails.
     bool teachGrip();
+    // Why "Teach grip" cannot run now (one line), empty when it can.
+    QString teachBlocker() const;
     QStringList lastTeachTrace() const { return trace_; }
 
     // --- the model library (what the undo commands call) ---------------------------------
@@ -197,6 +205,7 @@ class StudioSession : public QObject {
     void refreshImage();
     void refreshClearGrip();
     void setStep(TeachStep s);
+    void robotMovedByOperator();
 
     QString db_path_;
     std::unique_ptr<StudioCell> cell_;

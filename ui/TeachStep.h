@@ -1,6 +1,8 @@
 #pragma once
-// TeachStep: where the operator is in the paper's section 4 teaching procedure (Fig. 4), and
-// the section 5 fingerprint check that gates "Teach grip".
+// TeachStep: where the operator is in the paper's section 4 teaching procedure (Fig. 4), in the
+// paper's order, which is also the order the buttons are used: Place part (1), jog (2), CLOSE (3),
+// HERE (4), then "Teach grip" does 5 to 12 and stores the grip (13, section 5). The step named is
+// the next one to do; every step before it is done, ticked by the action that did it.
 #include <QString>
 
 namespace visguide::ui {
@@ -9,11 +11,16 @@ enum class TeachStep {
     PlacePart,     // 1. place the part in the field of view: it is a blob
     JogToGrasp,    // 2. jog with the gripper open to the grasping location
     CloseGripper,  // 3. CLOSEI, OPENI, CLOSEI (eliminates part dragging)
-    RecordHere,    // 4. HERE pt.rob   (done by "Teach grip" with steps 5-12)
-    MoveAway,      // 5. OPENI, DEPARTS 100, MOVE safe
-    Locate,        // 8. VLOCATE the blob: C with null orientation
-    Compute,       // 6-7, 9-12. pt.vis, x_off, y_off, z_off, rz_off
-    Store,         // section 5 step 2: the grip (Gs_m + FGP_m) into the database
+    RecordHere,    // 4. HERE pt.rob
+    MoveAway,      // 5. OPENI, DEPARTS 100, MOVE safe       ("Teach grip" from here on)
+    VisionPoint,   // 6. to.cam[cam] : pt.vis = pt.rob
+    DecomposePt,   // 7. DECOMPOSE arr.pt[] = pt.vis
+    Locate,        // 8. VLOCATE the blob: vis.loc, C with null orientation
+    DecomposeC,    // 9. DECOMPOSE arr.c[] = vis.loc
+    Offsets,       // 10. x_off, y_off
+    Height,        // 11. z_off
+    Rotation,      // 12. grip.par, rot_rz, rz_off
+    Store,         // 13. section 5 step 2: the grip (Gs_m + FGP_m) into the database
     Done,
 };
 

@@ -16,7 +16,7 @@ class StudioSessionTest : public QObject {
     QTemporaryDir dir_;
     std::unique_ptr<StudioSession> s_;
 
-private slots:
+  private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
         s_ = std::make_unique<StudioSession>(dir_.filePath("models.db"));
@@ -47,7 +47,8 @@ private slots:
         const Location before = s_->here();
         QVERIFY(!s_->jog(JogMode::World, 0, 500.0));
         QCOMPARE(refused.count(), 1);
-        QVERIFY2(refused.first().first().toString().contains("radius"), qPrintable(refused.first().first().toString()));
+        QVERIFY2(refused.first().first().toString().contains("radius"),
+                 qPrintable(refused.first().first().toString()));
         QVERIFY(s_->here().isApprox(before, 1e-9, 1e-9));
     }
 
@@ -86,6 +87,22 @@ private slots:
         for (const auto& f : st.fingers) QCOMPARE(f.background, 1.0);
     }
 
+    void teachGrip_needsClosedGripperAndHere_issue13() {
+        s_->setCurrentClass("LIG");
+        QVERIFY(!s_->gripperClosed());
+        QSignalSpy refused(s_.get(), &StudioSession::refused);
+        QVERIFY(!s_->teachGrip());
+        QVERIFY(refused.last().first().toString().contains("Close the gripper"));
+        s_->toggleGripper();
+        QCOMPARE(s_->teachStep(), TeachStep::RecordHere);
+        QVERIFY(!s_->teachGrip());
+        QVERIFY(refused.last().first().toString().contains("HERE"));
+        QVERIFY(!s_->ptRob().has_value());  // no hidden HERE
+        s_->recordHere();
+        QCOMPARE(s_->teachStep(), TeachStep::MoveAway);
+        QVERIFY(s_->teachBlocker().isEmpty());
+    }
+
     void teachGrip_thenUndo_removesItFromDatabase() {
         s_->setCurrentClass("LIG");
         QSignalSpy taught(s_.get(), &StudioSession::gripTaught);
@@ -94,7 +111,17 @@ private slots:
         auto rec = s_->database().loadClass("LIG");
         QVERIFY(rec && rec->grips.size() == 1);
         QCOMPARE(s_->teachStep(), TeachStep::Done);
-        QVERIFY(s_->lastTeachTrace().join('\n').contains("rot_rz"));
+        const QStringList trace = s_->lastTeachTrace();
+        QVERIFY(trace.join('\n').contains("rot_rz"));
+        // The trace follows the paper: steps 4 to 12 in order.
+        int last = 3;
+        for (const QString& line : trace) {
+            const QRegularExpressionMatch m = QRegularExpression("^(\\d+)\\.").match(line);
+            if (!m.hasMatch()) continue;
+            QCOMPARE(m.captured(1).toInt(), last + 1);
+            last = m.captured(1).toInt();
+        }
+        QCOMPARE(last, 12);
         s_->undoStack()->undo();
         QVERIFY(!s_->database().loadClass("LIG").has_value());
         s_->undoStack()->redo();

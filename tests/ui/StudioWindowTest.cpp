@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -82,8 +83,53 @@ class StudioWindowTest : public QObject {
         shot("teach");
     }
 
+    // Issue 13: the tool starts in view (the fingerprints are measured, not "clearance inf"); the
+    // steps are numbered 1..N in the order the buttons are used; the Fingers box offers only what
+    // the engine supports.
+    void start_toolInView_stepsInOrder_twoFingersOnly_issue13() {
+        const ClearGripState st = s_->clearGrip();
+        QCOMPARE(st.fingers.size(), 2);
+        for (const auto& f : st.fingers) {
+            QVERIFY(f.visible);
+            QVERIFY2(std::isfinite(f.clearance_mm), qPrintable(QString::number(f.clearance_mm)));
+        }
+        const QRectF image(0, 0, s_->cameraImage().width(), s_->cameraImage().height());
+        const QPointF tool =
+            s_->baseToPixel({s_->here().translation().x(), s_->here().translation().y()});
+        QVERIFY(image.contains(tool));
+
+        QListWidget* steps = w_->teachFlow()->stepList();
+        int expected = 1;
+        for (int i = 0; i < steps->count(); ++i) {
+            const QRegularExpressionMatch m =
+                QRegularExpression(QStringLiteral("^\\W*(\\d+)\\. ")).match(steps->item(i)->text());
+            if (!m.hasMatch()) {
+                QCOMPARE(i, steps->count() - 1);  // only "Grip taught" at the end is unnumbered
+                continue;
+            }
+            QCOMPARE(m.captured(1).toInt(), expected++);
+        }
+        QCOMPARE(expected, 14);  // 1-12 of section 4, 13 the store
+
+        QComboBox* fingers = w_->gripperPanel()->fingersBox();
+        QCOMPARE(fingers->count(), 1);
+        QCOMPARE(fingers->itemData(0).toInt(), 2);
+        // Another count through the session is refused in one line, not an internal error.
+        QSignalSpy refused(s_.get(), &StudioSession::refused);
+        GripperSettings g = s_->gripper();
+        g.fingers = 3;
+        s_->changeGripper(g);
+        QCOMPARE(s_->gripper().fingers, 2);
+        QCOMPARE(refused.count(), 1);
+        QVERIFY(!refused.first().first().toString().contains("fingerprintsInVis"));
+        QVERIFY(!refused.first().first().toString().contains('\n'));
+        QVERIFY(s_->clearGrip().reason.isEmpty() ||
+                !s_->clearGrip().reason.contains("fingerprintsInVis"));
+    }
+
     void teach_placeJogCloseTeach_storesGsmInDatabase() {
         // Place a new LIG strip with Ctrl-click in the camera view, at a free spot.
+        w_->teachFlow()->shapeBox()->setCurrentText("LIG");
         const QPointF uv = s_->baseToPixel({360, -70});
         const QPoint at = w_->cameraView()->pixelToWidget(uv).toPoint();
         const int parts = int(s_->scene().parts.size());
@@ -112,6 +158,28 @@ class StudioWindowTest : public QObject {
         QTest::keyClick(w_.get(), Qt::Key_Space);
         QCOMPARE(gripper.count(), 1);
         QVERIFY(s_->gripperClosed());
+        QCOMPARE(s_->teachStep(), TeachStep::RecordHere);  // 2 and 3 ticked
+        QListWidget* steps = w_->teachFlow()->stepList();
+        QVERIFY(steps->item(2)->text().startsWith(QStringLiteral("\u2713 3.")));
+        QVERIFY(!steps->item(3)->text().startsWith(QStringLiteral("\u2713")));
+        // "Teach grip" waits for HERE and says so in one line; it does no HERE of its own.
+        GripperPanel* panel = w_->gripperPanel();
+        QVERIFY(!panel->teachButton()->isEnabled());
+        QVERIFY2(panel->teachHint()->text().contains("HERE"),
+                 qPrintable(panel->teachHint()->text()));
+        QVERIFY(!s_->ptRob().has_value());
+        QVERIFY(!s_->teachGrip());
+        QVERIFY(!s_->ptRob().has_value());
+
+        // HERE ticks step 4.
+        QTest::keyClick(w_.get(), Qt::Key_H);
+        QVERIFY(s_->ptRob().has_value());
+        QVERIFY(s_->ptRob()->isApprox(s_->here(), 1e-9, 1e-9));
+        QCOMPARE(s_->teachStep(), TeachStep::MoveAway);
+        QVERIFY(steps->item(3)->text().startsWith(QStringLiteral("\u2713 4. HERE")));
+        QVERIFY2(panel->teachButton()->isEnabled(), qPrintable(panel->teachHint()->text()));
+        QVERIFY(panel->teachHint()->text().isEmpty());
+        const Location pt_rob = *s_->ptRob();
 
         // The clear-grip test is ok and Gs_m is shown.
         QVERIFY2(indicatorGreen(), qPrintable(s_->clearGrip().reason));
@@ -136,6 +204,8 @@ class StudioWindowTest : public QObject {
         QTest::mouseClick(w_->gripperPanel()->teachButton(), Qt::LeftButton);
         QCOMPARE(taught.count(), 1);
         QCOMPARE(s_->teachStep(), TeachStep::Done);
+        for (int i = 0; i < steps->count(); ++i)
+            QVERIFY(steps->item(i)->text().startsWith(QStringLiteral("\u2713")));
 
         // Stored, on disk, with what was displayed.
         const ModelDatabase db =
@@ -150,6 +220,7 @@ class StudioWindowTest : public QObject {
         QVERIFY(qAbs(gs.z_off - shown[3]) < 0.006);
         QCOMPARE(rec->grips[0].opening_mm, 16.0);
         QCOMPARE(int(rec->grips[0].fingers.size()), 2);
+        QVERIFY(rec->grips[0].pt_rob.isApprox(pt_rob, 1e-9, 1e-9));  // the operator's HERE
         QVERIFY(!rec->model_json.empty());
         QVERIFY(w_->teachFlow()->nextLabel()->text().contains("stored"));
         shot("teach-done");
@@ -251,6 +322,37 @@ class StudioWindowTest : public QObject {
         QCOMPARE(moved.count(), 3);
         w_->cameraView()->setFocus();
         w_->showPage("teach");
+    }
+
+    // Issue 13: "Teach grip" needs the gripper closed, and says so in one line.
+    void teach_withGripperOpen_isRefusedInOneLine_issue13() {
+        const Eigen::Vector2d c = s_->calibration().pixelToBase(s_->calibration().imageCentre());
+        typeMove(
+            QStringLiteral("%1, %2, 112, 0, 180, 150").arg(c.x(), 0, 'f', 3).arg(c.y(), 0, 'f', 3));
+        QVERIFY(!s_->gripperClosed());
+        QTest::keyClick(w_->cameraView(), Qt::Key_H);  // HERE with the gripper open: no tick
+        QVERIFY(s_->teachStep() != TeachStep::MoveAway);
+        GripperPanel* panel = w_->gripperPanel();
+        QVERIFY(!panel->teachButton()->isEnabled());
+        QVERIFY2(panel->teachHint()->text().contains("Close the gripper"),
+                 qPrintable(panel->teachHint()->text()));
+        QSignalSpy refused(s_.get(), &StudioSession::refused);
+        const int grips = s_->classes().isEmpty() ? 0 : s_->classes().first().grips.size();
+        QTest::keyClick(w_->cameraView(), Qt::Key_T, Qt::ControlModifier);
+        QVERIFY(!s_->teachGrip());
+        QCOMPARE(refused.count(), 1);
+        QVERIFY(!refused.first().first().toString().contains('\n'));
+        QCOMPARE(s_->classes().isEmpty() ? 0 : s_->classes().first().grips.size(), grips);
+        // Close, HERE, then jog: pt.rob is stale, step 4 again.
+        QTest::keyClick(w_->cameraView(), Qt::Key_Space);
+        QTest::keyClick(w_->cameraView(), Qt::Key_H);
+        QCOMPARE(s_->teachStep(), TeachStep::MoveAway);
+        QTest::keyClick(w_->cameraView(), Qt::Key_Up);
+        QCOMPARE(s_->teachStep(), TeachStep::RecordHere);
+        QVERIFY(!panel->teachButton()->isEnabled());
+        QTest::keyClick(w_->cameraView(), Qt::Key_Down);
+        QTest::keyClick(w_->cameraView(), Qt::Key_Space);  // OPENI: back to step 3
+        QCOMPARE(s_->teachStep(), TeachStep::CloseGripper);
     }
 
     void teach_fingerOntoNeighbour_turnsRed() {

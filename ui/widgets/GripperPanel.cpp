@@ -33,10 +33,15 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
 
     auto* params = new QGroupBox(tr("Gripper"));
     auto* form = new QFormLayout(params);
-    fingers_ = new QSpinBox;
+    // Only what the engine supports: the clear-grip test and the robot model know a parallel
+    // two-finger gripper today.
+    fingers_ = new QComboBox;
     fingers_->setObjectName("fingerCount");
-    fingers_->setRange(1, 4);
-    fingers_->setKeyboardTracking(false);
+    for (int n : StudioSession::supportedFingerCounts())
+        fingers_->addItem(n == 2 ? tr("2 (parallel)") : QString::number(n), n);
+    fingers_->setToolTip(
+        tr("Number of fingers: a parallel two-finger gripper (the clear-grip "
+           "test and the robot model support no other yet)"));
     width_ = mmBox("fingerWidth", 0.5, 50);
     height_ = mmBox("fingerHeight", 0.5, 80);
     opening_ = mmBox("opening", 0, 120);
@@ -83,12 +88,18 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
     teach_ = new QPushButton(tr("Teach grip"));
     teach_->setObjectName("teachGripButton");
     layout->addWidget(teach_);
+    teachHint_ = new QLabel;
+    teachHint_->setObjectName("teachHint");
+    teachHint_->setWordWrap(true);
+    teachHint_->setStyleSheet("color: #805000;");
+    layout->addWidget(teachHint_);
     layout->addStretch();
 
     for (auto* b : {width_, height_, opening_, margin_})
         connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
                 &GripperPanel::pushSettings);
-    connect(fingers_, qOverload<int>(&QSpinBox::valueChanged), this, &GripperPanel::pushSettings);
+    connect(fingers_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            &GripperPanel::pushSettings);
     connect(class_->lineEdit(), &QLineEdit::editingFinished, this,
             [this] { session_->setCurrentClass(class_->currentText().trimmed()); });
     connect(class_, qOverload<int>(&QComboBox::activated), this,
@@ -98,6 +109,9 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
         session_->teachGrip();
     });
     connect(session_, &StudioSession::gripperSettingsChanged, this, &GripperPanel::pullSettings);
+    connect(session_, &StudioSession::teachStepChanged, this, &GripperPanel::refreshTeachButton);
+    connect(session_, &StudioSession::gripperStateChanged, this, &GripperPanel::refreshTeachButton);
+    connect(session_, &StudioSession::currentClassChanged, this, &GripperPanel::refreshTeachButton);
     connect(session_, &StudioSession::clearGripChanged, this, &GripperPanel::refreshClearGrip);
     connect(session_, &StudioSession::currentClassChanged, this, [this](const QString& n) {
         if (class_->currentText() != n) class_->setEditText(n);
@@ -120,7 +134,7 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
 void GripperPanel::pushSettings() {
     if (pulling_) return;
     GripperSettings s;
-    s.fingers = fingers_->value();
+    s.fingers = fingers_->currentData().toInt();
     s.finger_width_mm = width_->value();
     s.finger_height_mm = height_->value();
     s.opening_mm = opening_->value();
@@ -131,7 +145,7 @@ void GripperPanel::pushSettings() {
 void GripperPanel::pullSettings() {
     pulling_ = true;
     const GripperSettings s = session_->gripper();
-    fingers_->setValue(s.fingers);
+    fingers_->setCurrentIndex(fingers_->findData(s.fingers));
     width_->setValue(s.finger_width_mm);
     height_->setValue(s.finger_height_mm);
     opening_->setValue(s.opening_mm);
@@ -166,7 +180,14 @@ void GripperPanel::refreshClearGrip() {
     } else {
         for (auto* l : gs_) l->setText("-");
     }
-    teach_->setEnabled(st.clear && st.gs.has_value());
+    refreshTeachButton();
+}
+
+void GripperPanel::refreshTeachButton() {
+    // Enabled once CLOSEI/OPENI/CLOSEI and HERE are done and the test is ok; else one line why.
+    const QString why = session_->teachBlocker();
+    teach_->setEnabled(why.isEmpty());
+    teachHint_->setText(why);
 }
 
 }  // namespace visguide::ui

@@ -16,7 +16,7 @@ class StudioSession;
 
 class GripperPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit GripperPanel(StudioSession* session, QWidget* parent = nullptr);
 
     QLabel* clearIndicator() const { return indicator_; }
@@ -24,15 +24,18 @@ public:
     QPushButton* teachButton() const { return teach_; }
     QComboBox* classBox() const { return class_; }
     QDoubleSpinBox* openingBox() const { return opening_; }
+    QComboBox* fingersBox() const { return fingers_; }
+    QLabel* teachHint() const { return teachHint_; }
 
-private:
+  private:
     void pushSettings();
     void pullSettings();
     void refreshClearGrip();
+    void refreshTeachButton();
 
     StudioSession* session_;
     QComboBox* class_;
-    QSpinBox* fingers_;
+    QComboBox* fingers_;
     QDoubleSpinBox* width_;
     QDoubleSpinBox* height_;
     QDoubleSpinBox* opening_;
@@ -41,6 +44,7 @@ private:
     QLabel* fingersText_;
     QLabel* gs_[4];
     QPushButton* teach_;
+    QLabel* teachHint_;
     bool pulling_ = false;
 };
 

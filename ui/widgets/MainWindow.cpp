@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QLabel>
@@ -100,10 +101,11 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     connect(view_, &CameraView::cursorPixel, this, &MainWindow::showCursor);
     connect(view_, &CameraView::pixelClicked, this, [this](QPointF uv, Qt::KeyboardModifiers mods) {
-        // Ctrl-click puts a part of the chosen class where the operator clicked.
+        // Ctrl-click puts a part of the shape chosen in the teach flow where the operator
+        // clicked (the class being taught may be a new name no shape has).
         if (!(mods & Qt::ControlModifier)) return;
         if (auto xy = session_->pixelToBase(uv))
-            session_->placePart(session_->currentClass(), xy->x(), xy->y(), 0);
+            session_->placePart(flow_->shapeBox()->currentText(), xy->x(), xy->y(), 0);
     });
     refreshView();
     restoreSettings();
