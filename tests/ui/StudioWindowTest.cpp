@@ -5,12 +5,16 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -67,6 +71,68 @@ class StudioWindowTest : public QObject {
         b->setCurrentIndex(b->findData(mm));
         QCOMPARE(w_->teachBox()->stepSize(), mm);
     }
+    // Whether w is shown whole: visible, and its rectangle inside every ancestor's up to the
+    // window (a scroll area's viewport included), so that nothing of it is cut off.
+    static bool shownWhole(const QWidget* w, QString* why) {
+        if (!w->isVisible()) {
+            *why = w->objectName() + " hidden";
+            return false;
+        }
+        for (const QWidget* a = w->parentWidget(); a; a = a->parentWidget()) {
+            const QRect r(w->mapTo(a, QPoint(0, 0)), w->size());
+            if (!a->rect().contains(r)) {
+                *why = QStringLiteral("%1 %2,%3 %4x%5 outside %6 (%7 %8x%9)")
+                           .arg(w->objectName())
+                           .arg(r.x())
+                           .arg(r.y())
+                           .arg(r.width())
+                           .arg(r.height())
+                           .arg(a->objectName(), a->metaObject()->className())
+                           .arg(a->width())
+                           .arg(a->height());
+                return false;
+            }
+            if (a->isWindow()) break;
+        }
+        return true;
+    }
+    void checkLayoutAt(int width, int height) {
+        w_->showPage("teach");
+        w_->resize(width, height);
+        QTRY_COMPARE(w_->size(), QSize(width, height));
+        QCoreApplication::processEvents();
+        // No dock's content is narrower than it needs: nothing clipped or scrolled sideways.
+        for (QDockWidget* d : w_->findChildren<QDockWidget*>()) {
+            if (!d->isVisible()) continue;
+            auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+            QVERIFY(scroll);
+            const int need = scroll->widget()->minimumSizeHint().width();
+            qInfo("%dx%d %s: content needs %d x %d px, has %d x %d", width, height,
+                  qPrintable(d->objectName()), need, scroll->widget()->minimumSizeHint().height(),
+                  scroll->viewport()->width(), scroll->viewport()->height());
+            QVERIFY2(need <= scroll->viewport()->width(), qPrintable(d->objectName()));
+            QVERIFY(!scroll->horizontalScrollBar()->isVisible());
+        }
+        // The controls an operator teaches with are all on screen at once.
+        const QList<QWidget*> keys = {
+            w_->teachBox()->gripperButton(),      w_->teachBox()->hereButton(),
+            w_->teachBox()->safeButton(),         w_->teachBox()->setSafeButton(),
+            w_->teachBox()->jogButton(0, false),  w_->teachBox()->jogButton(3, true),
+            w_->teachBox()->locationLabel(),      w_->teachBox()->moveEdit(),
+            w_->teachBox()->jogKeysIndicator(),   w_->gripperPanel()->teachButton(),
+            w_->gripperPanel()->classBox(),       w_->gripperPanel()->gsLabel(3),
+            w_->gripperPanel()->clearIndicator(), w_->teachFlow()->placeButton(),
+            w_->teachFlow()->nextLabel(),         w_->jogKeysIndicator()};
+        for (QWidget* k : keys) {
+            QString why;
+            QVERIFY2(shownWhole(k, &why),
+                     qPrintable(QStringLiteral("%1x%2: %3").arg(width).arg(height).arg(why)));
+        }
+        qInfo("%dx%d camera view %dx%d", width, height, w_->cameraView()->width(),
+              w_->cameraView()->height());
+        QVERIFY(w_->cameraView()->width() >= 320);
+    }
+
     bool indicatorGreen() const {
         return w_->gripperPanel()->clearIndicator()->property("clear").toBool();
     }
@@ -441,6 +507,48 @@ class StudioWindowTest : public QObject {
         QVERIFY(lib->messageLabel()->text().startsWith("Import failed"));
         QCOMPARE(lib->model()->rowCount(), 1);
         shot("library");
+    }
+
+    // Issue 13: at 1280x800 and 1024x700 the docks fit their content and the key controls are
+    // on screen; the camera view keeps half the window at 1280x800.
+    void layout_fitsAt1280x800And1024x700_issue13() {
+        const QSize before = w_->size();
+        checkLayoutAt(1280, 800);
+        if (QTest::currentTestFailed()) return;
+        QVERIFY2(w_->cameraView()->width() >= 1280 / 2,
+                 qPrintable(QString::number(w_->cameraView()->width())));
+        shot("teach", "layout-1280x800");
+        checkLayoutAt(1024, 700);
+        if (QTest::currentTestFailed()) return;
+        // A bad MOVE's error is shown whole: in the teach box, wrapped within the window, and in
+        // the log.
+        TeachBox* box = w_->teachBox();
+        box->moveEdit()->setFocus();
+        QTest::keyClicks(box->moveEdit(), "450, 0, 150, 0, 180, nonsense");
+        QTest::keyClick(box->moveEdit(), Qt::Key_Return);
+        QLabel* refusal = box->refusalLabel();
+        QVERIFY(refusal->text().startsWith("Not a location"));
+        QCoreApplication::processEvents();
+        QString why;
+        QVERIFY2(shownWhole(refusal, &why), qPrintable(why));
+        QVERIFY2(refusal->heightForWidth(refusal->width()) <= refusal->height(),
+                 qPrintable(refusal->text()));
+        QVERIFY(w_->messageLog()->toPlainText().contains(refusal->text()));
+        // An unreachable one too.
+        box->moveEdit()->clear();
+        QTest::keyClicks(box->moveEdit(), "2000, 0, 150, 0, 180, 0");
+        QTest::keyClick(box->moveEdit(), Qt::Key_Return);
+        QCoreApplication::processEvents();
+        QVERIFY(refusal->text().startsWith("Move refused"));
+        QVERIFY2(shownWhole(refusal, &why), qPrintable(why));
+        QVERIFY2(refusal->heightForWidth(refusal->width()) <= refusal->height(),
+                 qPrintable(refusal->text()));
+        QVERIFY(w_->messageLog()->toPlainText().contains(refusal->text()));
+        box->moveEdit()->clear();
+        w_->cameraView()->setFocus();
+        shot("teach", "layout-1024x700");
+        w_->resize(before);
+        QTRY_COMPARE(w_->size(), before);
     }
 
     void calibration_runsOffThreadToCompletion_showsResiduals() {

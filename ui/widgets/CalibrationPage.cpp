@@ -16,14 +16,16 @@ namespace visguide::ui {
 CalibrationPage::CalibrationPage(StudioSession* session, QWidget* parent)
     : QWidget(parent), session_(session), job_(new CalibrationJob(session, this)) {
     auto* layout = new QVBoxLayout(this);
-    auto* intro = new QLabel(tr("The robot carries a round target from the camera centre: three bootstrap moves, "
-                                "then a grid of points over the field of view; at each point the target's centre "
-                                "in pixels and the robot's encoder location make one pair, and the pairs give "
-                                "to.cam[cam] (the robot as a measuring device)."));
+    auto* intro = new QLabel(
+        tr("The robot carries a round target from the camera centre: three bootstrap moves, "
+           "then a grid of points over the field of view; at each point the target's centre "
+           "in pixels and the robot's encoder location make one pair, and the pairs give "
+           "to.cam[cam] (the robot as a measuring device)."));
     intro->setWordWrap(true);
     layout->addWidget(intro);
     current_ = new QLabel;
     current_->setObjectName("currentCalibration");
+    current_->setWordWrap(true);
     layout->addWidget(current_);
 
     auto* row = new QHBoxLayout;
@@ -37,6 +39,9 @@ CalibrationPage::CalibrationPage(StudioSession* session, QWidget* parent)
     accept_->setEnabled(false);
     row->addWidget(run_);
     row->addWidget(cancel_);
+    row->addStretch();
+    layout->addLayout(row);
+    row = new QHBoxLayout;  // a second row, so that the page fits a narrow dock
     row->addWidget(accept_);
     row->addStretch();
     layout->addLayout(row);
@@ -48,7 +53,8 @@ CalibrationPage::CalibrationPage(StudioSession* session, QWidget* parent)
 
     table_ = new QTableWidget(0, 5);
     table_->setObjectName("residualTable");
-    table_->setHorizontalHeaderLabels({tr("u [px]"), tr("v [px]"), tr("x [mm]"), tr("y [mm]"), tr("residual [mm]")});
+    table_->setHorizontalHeaderLabels(
+        {tr("u [px]"), tr("v [px]"), tr("x [mm]"), tr("y [mm]"), tr("residual [mm]")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     layout->addWidget(table_, 1);
@@ -107,7 +113,8 @@ void CalibrationPage::showOutcome(bool ok) {
         worst = std::max(worst, r);
         const double vals[5] = {p.uv.x(), p.uv.y(), p.xy.x(), p.xy.y(), r};
         for (int c = 0; c < 5; ++c)
-            table_->setItem(i, c, new QTableWidgetItem(QString::number(vals[c], 'f', c == 4 ? 3 : 2)));
+            table_->setItem(i, c,
+                            new QTableWidgetItem(QString::number(vals[c], 'f', c == 4 ? 3 : 2)));
     }
     bar_->setValue(bar_->maximum());
     summary_->setText(tr("%1 points, RMS %2 mm, worst %3 mm, %4 mm/px.")

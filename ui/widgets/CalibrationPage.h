@@ -15,7 +15,7 @@ class StudioSession;
 
 class CalibrationPage : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit CalibrationPage(StudioSession* session, QWidget* parent = nullptr);
 
     CalibrationJob* job() const { return job_; }
@@ -26,7 +26,7 @@ public:
     QTableWidget* residualTable() const { return table_; }
     QLabel* summaryLabel() const { return summary_; }
 
-private:
+  private:
     void showOutcome(bool ok);
 
     StudioSession* session_;

@@ -3,7 +3,9 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -21,7 +23,6 @@ QDoubleSpinBox* mmBox(const char* name, double lo, double hi) {
     b->setRange(lo, hi);
     b->setDecimals(2);
     b->setSingleStep(0.5);
-    b->setSuffix(" mm");
     b->setKeyboardTracking(false);
     return b;
 }
@@ -29,65 +30,97 @@ QDoubleSpinBox* mmBox(const char* name, double lo, double hi) {
 
 GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
     : QWidget(parent), session_(session) {
+    // One compact grid, two label/field pairs a row and no group frames, so that the panel, the
+    // teach flow above it and the camera view all fit a 1024x700 window.
     auto* layout = new QVBoxLayout(this);
-
-    auto* params = new QGroupBox(tr("Gripper"));
-    auto* form = new QFormLayout(params);
+    auto* grid = new QGridLayout;
+    grid->setVerticalSpacing(3);
+    layout->addLayout(grid);
     // Only what the engine supports: the clear-grip test and the robot model know a parallel
     // two-finger gripper today.
     fingers_ = new QComboBox;
     fingers_->setObjectName("fingerCount");
-    for (int n : StudioSession::supportedFingerCounts())
-        fingers_->addItem(n == 2 ? tr("2 (parallel)") : QString::number(n), n);
+    fingers_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    fingers_->setMinimumContentsLength(3);
+    for (int n : StudioSession::supportedFingerCounts()) fingers_->addItem(QString::number(n), n);
     fingers_->setToolTip(
-        tr("Number of fingers: a parallel two-finger gripper (the clear-grip "
-           "test and the robot model support no other yet)"));
+        tr("Number of fingers: a parallel two-finger gripper (the clear-grip test and the robot "
+           "model support no other yet)"));
     width_ = mmBox("fingerWidth", 0.5, 50);
+    width_->setToolTip(tr("Finger width in mm, along the closing direction (tool y)"));
     height_ = mmBox("fingerHeight", 0.5, 80);
+    height_->setToolTip(tr("Finger height in mm, across the closing direction (tool x)"));
     opening_ = mmBox("opening", 0, 120);
+    opening_->setToolTip(tr("Opening between the fingers at the grasp, mm"));
     margin_ = mmBox("safetyMargin", 0, 20);
-    form->addRow(tr("Fingers"), fingers_);
-    form->addRow(tr("Finger width"), width_);
-    form->addRow(tr("Finger height"), height_);
-    form->addRow(tr("Opening"), opening_);
-    form->addRow(tr("Safety margin"), margin_);
-    layout->addWidget(params);
+    margin_->setToolTip(
+        tr("Safety margin in mm around each finger that must be belt too (at least half a pixel "
+           "where sub-pixel overlaps matter)"));
+    int row = 0;
+    const std::pair<QString, QWidget*> fields[] = {{tr("Fingers"), fingers_},
+                                                   {tr("Opening"), opening_},
+                                                   {tr("Width"), width_},
+                                                   {tr("Height"), height_},
+                                                   {tr("Margin"), margin_}};
+    for (int i = 0; i < 5; ++i) {
+        grid->addWidget(new QLabel(fields[i].first), row + i / 2, (i % 2) * 2);
+        grid->addWidget(fields[i].second, row + i / 2, (i % 2) * 2 + 1);
+    }
+    row += 3;
+    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(3, 1);
 
-    auto* test = new QGroupBox(tr("Clear-grip test at the tool"));
-    auto* tl = new QVBoxLayout(test);
     indicator_ = new QLabel;
     indicator_->setObjectName("clearIndicator");
     indicator_->setAlignment(Qt::AlignCenter);
-    indicator_->setMinimumHeight(28);
+    indicator_->setMinimumHeight(22);
+    indicator_->setToolTip(
+        tr("The clear-grip test at the tool: green when every finger window at the tool's location "
+           "covers only "
+           "belt (section 5's clear-grip test)"));
     fingersText_ = new QLabel;
     fingersText_->setObjectName("fingerFractions");
     fingersText_->setWordWrap(true);
-    tl->addWidget(indicator_);
-    tl->addWidget(fingersText_);
-    layout->addWidget(test);
+    grid->addWidget(indicator_, row++, 0, 1, 4);
+    grid->addWidget(fingersText_, row++, 0, 1, 4);
 
-    auto* gs = new QGroupBox(tr("Gs_m"));
-    auto* gf = new QFormLayout(gs);
+    auto* gsGrid = new QGridLayout;
+    gsGrid->setVerticalSpacing(2);
+    layout->addLayout(gsGrid);
     static const char* names[4] = {"x_off", "y_off", "rz_off", "z_off"};
     static const char* units[4] = {"mm", "mm", "deg", "mm"};
     for (int i = 0; i < 4; ++i) {
         gs_[i] = new QLabel("-");
         gs_[i]->setObjectName(QStringLiteral("gs_%1").arg(names[i]));
         gs_[i]->setProperty("unit", units[i]);
-        gf->addRow(QStringLiteral("%1 [%2]").arg(names[i], units[i]), gs_[i]);
+        gs_[i]->setToolTip(
+            tr("The grasping style Gs_m the tool's location implies, shown while "
+               "the clear-grip test is ok"));
+        gsGrid->addWidget(new QLabel(QStringLiteral("%1 [%2]").arg(names[i], units[i])), i / 2,
+                          (i % 2) * 2);
+        gsGrid->addWidget(gs_[i], i / 2, (i % 2) * 2 + 1);
     }
-    layout->addWidget(gs);
+    gsGrid->setColumnStretch(1, 1);
+    gsGrid->setColumnStretch(3, 1);
 
-    auto* cf = new QFormLayout;
+    auto* cf = new QHBoxLayout;
     class_ = new QComboBox;
     class_->setObjectName("className");
     class_->setEditable(true);
     class_->setInsertPolicy(QComboBox::NoInsert);
-    cf->addRow(tr("Class"), class_);
-    layout->addLayout(cf);
+    // As wide as the dock allows, not as wide as the longest class name.
+    class_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    class_->setMinimumContentsLength(5);
+    class_->setToolTip(tr("The class the grip is taught for: an existing one, or a new name"));
     teach_ = new QPushButton(tr("Teach grip"));
     teach_->setObjectName("teachGripButton");
-    layout->addWidget(teach_);
+    teach_->setToolTip(
+        tr("Steps 5-13: OPENI, DEPARTS 100, MOVE safe, VLOCATE, compute Gs_m, "
+           "store the grip (Ctrl+T)"));
+    cf->addWidget(new QLabel(tr("Class")));
+    cf->addWidget(class_, 1);
+    cf->addWidget(teach_);
+    layout->addLayout(cf);
     teachHint_ = new QLabel;
     teachHint_->setObjectName("teachHint");
     teachHint_->setWordWrap(true);

@@ -5,16 +5,22 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QEvent>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPlainTextEdit>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QShortcut>
 #include <QStatusBar>
+#include <QTime>
 #include <QUndoStack>
+#include <algorithm>
 
 #include "StudioSession.h"
 #include "widgets/CalibrationPage.h"
@@ -46,8 +52,11 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     conveyor_ = new ConveyorPage;
 
     flowDock_ = addDock(tr("Teach flow"), "teachFlowDock", flow_, Qt::LeftDockWidgetArea);
-    addDock(tr("Teach box"), "teachBoxDock", teachBox_, Qt::RightDockWidgetArea);
-    addDock(tr("Gripper (Fig. 7)"), "gripperDock", gripper_, Qt::RightDockWidgetArea);
+    teachBoxDock_ = addDock(tr("Teach box"), "teachBoxDock", teachBox_, Qt::RightDockWidgetArea);
+    // The gripper panel (Fig. 7) under the teach flow, the teach box alone on the right: both
+    // columns then fit the height of a 700 px window with every control in view.
+    QDockWidget* gripperDock =
+        addDock(tr("Gripper (Fig. 7)"), "gripperDock", gripper_, Qt::LeftDockWidgetArea);
     libraryDock_ = addDock(tr("Model library"), "libraryDock", library_, Qt::LeftDockWidgetArea);
     calibrationDock_ =
         addDock(tr("Calibration"), "calibrationDock", calibration_, Qt::LeftDockWidgetArea);
@@ -55,16 +64,25 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     tabifyDockWidget(flowDock_, libraryDock_);
     tabifyDockWidget(libraryDock_, calibrationDock_);
     tabifyDockWidget(calibrationDock_, runDock_);
+    // Every message and refusal, whole and in order (the status bar shows only the last).
+    log_ = new QPlainTextEdit;
+    log_->setObjectName("messageLog");
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(2000);
+    logDock_ = addDock(tr("Log"), "logDock", log_, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(runDock_, logDock_);
     flowDock_->raise();
+
     // The live conveyor wants width (its own camera view beside the counters): under the
     // camera view, out of the way of teaching until the operator asks for it.
     conveyorDock_ =
         addDock(tr("Conveyor (live run)"), "conveyorDock", conveyor_, Qt::BottomDockWidgetArea);
     conveyorDock_->hide();
     connect(run_, &RunPage::conveyorRequested, this, [this] { showPage("conveyor"); });
-    // The camera view gets the room; docks start at their working width (restoreState may
+    // The camera view gets the room: docks start at the width their pages need (restoreState may
     // override this with the operator's own layout).
-    resizeDocks({flowDock_, findChild<QDockWidget*>("teachBoxDock")}, {380, 360}, Qt::Horizontal);
+    resizeDocks({flowDock_, teachBoxDock_}, {1, 1}, Qt::Horizontal);
+    resizeDocks({gripperDock}, {gripper_->sizeHint().height() + 30}, Qt::Vertical);
 
     // The pendant's keys are live in the teach box and in the camera view (JogKeyGate); so is
     // "Teach grip" (Ctrl+T), which moves the robot to the safe point.
@@ -95,6 +113,13 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     connect(session_, &StudioSession::imageChanged, this, &MainWindow::refreshView);
     connect(session_, &StudioSession::clearGripChanged, this, &MainWindow::refreshView);
     connect(session_, &StudioSession::runFinished, this, &MainWindow::refreshView);
+    auto log = [this](const QString& m) {
+        if (m == lastLogged_) return;  // a refusal that is also a message: once
+        lastLogged_ = m;
+        log_->appendPlainText(QTime::currentTime().toString("HH:mm:ss  ") + m);
+    };
+    connect(session_, &StudioSession::message, this, log);
+    connect(session_, &StudioSession::refused, this, log);
     connect(session_, &StudioSession::message, this,
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     connect(session_, &StudioSession::refused, this,
@@ -113,12 +138,54 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
         tr("Sample cell loaded. %1").arg(teachStepHint(session_->teachStep())));
 }
 
+namespace {
+// A dock's scroll area that is never narrower than its page: the dock cannot be dragged (or
+// squeezed by a small window) below the page's minimum width, so nothing is cut off or scrolled
+// sideways; pages taller than the dock scroll vertically.
+class DockScrollArea : public QScrollArea {
+  public:
+    // keep_height: the page is never squeezed vertically either (the gripper panel, the teach
+    // box: controls the operator needs in view all the time).
+    explicit DockScrollArea(bool keep_height) : keep_height_(keep_height) {}
+    QSize minimumSizeHint() const override {
+        const QSize page = widget() ? widget()->minimumSizeHint() : QSize();
+        int height = 80;
+        if (keep_height_ && widget()) {
+            // Wrapped labels are tallest at the narrowest width.
+            height = page.height();
+            if (widget()->hasHeightForWidth())
+                height = std::max(height, widget()->heightForWidth(page.width()));
+            height += 2 * frameWidth();
+        }
+        // A page kept whole never scrolls, so it needs no room for the scroll bar.
+        const int bar = keep_height_ ? 0 : verticalScrollBar()->sizeHint().width();
+        return {page.width() + bar + 2 * frameWidth(), height};
+    }
+    bool eventFilter(QObject* o, QEvent* e) override {
+        // A page whose content changed (a longer message) asks the dock for room again.
+        if (o == widget() && e->type() == QEvent::LayoutRequest) updateGeometry();
+        return QScrollArea::eventFilter(o, e);
+    }
+    QSize sizeHint() const override {
+        const QSize page = widget() ? widget()->sizeHint() : QSize();
+        return {std::max(page.width(), minimumSizeHint().width()), page.height()};
+    }
+
+  private:
+    bool keep_height_;
+};
+}  // namespace
+
 QDockWidget* MainWindow::addDock(const QString& title, const QString& name, QWidget* w,
                                  Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(name);
-    auto* scroll = new QScrollArea;
+    const bool keep = w == gripper_ || w == teachBox_;
+    auto* scroll = new DockScrollArea(keep);
+    if (keep) scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setObjectName(name + "Scroll");
     scroll->setWidget(w);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     dock->setWidget(scroll);
@@ -199,6 +266,7 @@ void MainWindow::showPage(const QString& name) {
                      : name == "calibration" ? calibrationDock_
                      : name == "run"         ? runDock_
                      : name == "conveyor"    ? conveyorDock_
+                     : name == "log"         ? logDock_
                                              : flowDock_;
     if (d == conveyorDock_ && d->isHidden()) {
         // Coming out of hiding: room enough for its camera view and the counter table.
@@ -233,14 +301,24 @@ void MainWindow::restoreSettings() {
         resize(1600, 1000);
     else
         restoreGeometry(geometry);
-    restoreState(s.value("window/state", QByteArray()).toByteArray());
+    // Version 2: the gripper panel under the teach flow (issue 13); older layouts are ignored.
+    restoreState(s.value("window/state", QByteArray()).toByteArray(), 2);
 }
 
 void MainWindow::saveSettings() const {
     QSettings s;
     s.setValue("window/geometry", saveGeometry());
-    s.setValue("window/state", saveState());
+    s.setValue("window/state", saveState(2));
     s.setValue("lastDatabase", session_->databasePath());
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+    QMainWindow::resizeEvent(e);
+    // A smaller window takes its width from the docks first (down to what their pages need),
+    // so that the camera view keeps its share instead of shrinking alone.
+    if (e->oldSize().isValid() && e->size().width() < e->oldSize().width() &&
+        view_->width() < width() / 2)
+        resizeDocks({flowDock_, teachBoxDock_}, {1, 1}, Qt::Horizontal);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -5,9 +5,11 @@
 // asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo),
 // View (overlays, zoom, docks). Window layout and overlay choices persist in QSettings.
 #include <QMainWindow>
+#include <QString>
 
 class QDockWidget;
 class QLabel;
+class QPlainTextEdit;
 
 namespace visguide::ui {
 
@@ -36,11 +38,13 @@ class MainWindow : public QMainWindow {
     ConveyorPage* conveyorPage() const { return conveyor_; }
     QLabel* cursorLabel() const { return cursor_; }
     QLabel* jogKeysIndicator() const { return jogIndicator_; }
+    QPlainTextEdit* messageLog() const { return log_; }
     // Brings a docked page to the front: "teach", "library", "calibration", "run", "conveyor".
     void showPage(const QString& name);
 
   protected:
     void closeEvent(QCloseEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
   private:
     QDockWidget* addDock(const QString& title, const QString& name, QWidget* w,
@@ -65,8 +69,12 @@ class MainWindow : public QMainWindow {
     QDockWidget* runDock_;
     QDockWidget* conveyorDock_;
     QDockWidget* flowDock_;
+    QDockWidget* teachBoxDock_;
     QLabel* cursor_;
     QLabel* jogIndicator_;
+    QPlainTextEdit* log_;
+    QDockWidget* logDock_;
+    QString lastLogged_;
 };
 
 }  // namespace visguide::ui

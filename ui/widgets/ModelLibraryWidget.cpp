@@ -1,7 +1,7 @@
 #include "widgets/ModelLibraryWidget.h"
 
 #include <QFileDialog>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
@@ -25,7 +25,7 @@ ModelLibraryWidget::ModelLibraryWidget(StudioSession* session, QWidget* parent)
     view_->expandAll();
     layout->addWidget(view_, 1);
 
-    auto* row = new QHBoxLayout;
+    auto* row = new QGridLayout;
     rename_ = new QPushButton(tr("Rename"));
     rename_->setObjectName("renameClassButton");
     delete_ = new QPushButton(tr("Delete"));
@@ -34,7 +34,12 @@ ModelLibraryWidget::ModelLibraryWidget(StudioSession* session, QWidget* parent)
     export_->setObjectName("exportClassButton");
     import_ = new QPushButton(tr("Import..."));
     import_->setObjectName("importClassButton");
-    for (auto* b : {rename_, delete_, export_, import_}) row->addWidget(b);
+    // Two by two, so that the page fits a narrow dock.
+    int i = 0;
+    for (auto* b : {rename_, delete_, export_, import_}) {
+        row->addWidget(b, i / 2, i % 2);
+        ++i;
+    }
     layout->addLayout(row);
     message_ = new QLabel;
     message_->setObjectName("libraryMessage");
@@ -60,8 +65,8 @@ ModelLibraryWidget::ModelLibraryWidget(StudioSession* session, QWidget* parent)
         if (!file.isEmpty()) exportSelected(file);
     });
     connect(import_, &QPushButton::clicked, this, [this] {
-        const QString file =
-            QFileDialog::getOpenFileName(this, tr("Import class"), {}, tr("VisGuide class (*.json)"));
+        const QString file = QFileDialog::getOpenFileName(this, tr("Import class"), {},
+                                                          tr("VisGuide class (*.json)"));
         if (!file.isEmpty()) importFile(file);
     });
     connect(session_, &StudioSession::message, this, [this](const QString& m) {
@@ -69,7 +74,9 @@ ModelLibraryWidget::ModelLibraryWidget(StudioSession* session, QWidget* parent)
     });
 }
 
-QString ModelLibraryWidget::selectedClass() const { return model_->className(view_->currentIndex()); }
+QString ModelLibraryWidget::selectedClass() const {
+    return model_->className(view_->currentIndex());
+}
 
 void ModelLibraryWidget::selectClass(const QString& name) {
     view_->setCurrentIndex(model_->indexOfClass(name));

@@ -14,7 +14,7 @@ class StudioSession;
 
 class ModelLibraryWidget : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ModelLibraryWidget(StudioSession* session, QWidget* parent = nullptr);
 
     QTreeView* view() const { return view_; }
@@ -29,7 +29,7 @@ public:
     void selectClass(const QString& name);
     QString selectedClass() const;
 
-private:
+  private:
     void showMessage(const QString& text, bool error);
 
     StudioSession* session_;

@@ -37,9 +37,12 @@ RunPage::RunPage(StudioSession* session, QWidget* parent)
     layout->addLayout(form);
 
     auto* row = new QHBoxLayout;
-    scene_ = new QPushButton(tr("New random scene"));
+    scene_ = new QPushButton(tr("Random scene"));
+    scene_->setToolTip(tr("A new random scene of the taught classes, some parts touching"));
     scene_->setObjectName("randomSceneButton");
-    locate_ = new QPushButton(tr("Locate + clear-grip"));
+    locate_ = new QPushButton(tr("Locate"));
+    locate_->setToolTip(
+        tr("Locate every instance and run the clear-grip test on its grips (Ctrl+L)"));
     locate_->setObjectName("locateButton");
     locate_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
     row->addWidget(scene_);
@@ -49,8 +52,8 @@ RunPage::RunPage(StudioSession* session, QWidget* parent)
 
     table_ = new QTableWidget(0, 7);
     table_->setObjectName("runTable");
-    table_->setHorizontalHeaderLabels(
-        {tr("class"), tr("score"), tr("x [mm]"), tr("y [mm]"), tr("rz [deg]"), tr("grip"), tr("pick / why not")});
+    table_->setHorizontalHeaderLabels({tr("class"), tr("score"), tr("x [mm]"), tr("y [mm]"),
+                                       tr("rz [deg]"), tr("grip"), tr("pick / why not")});
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     layout->addWidget(table_, 1);
@@ -73,18 +76,23 @@ RunPage::RunPage(StudioSession* session, QWidget* parent)
     batchBar_ = new QProgressBar;
     batchBar_->setObjectName("batchProgress");
     batchBar_->setValue(0);
+    // Two rows, so that the page fits a dock a third of a 1024 px window wide.
     batchRow->addWidget(scenes_);
     batchRow->addWidget(batchRun_);
-    batchRow->addWidget(batchCancel_);
-    batchRow->addWidget(batchBar_, 1);
     layout->addLayout(batchRow);
-    batchText_ = new QLabel(tr("Batch: random scenes of the form above, located one after the other."));
+    batchRow = new QHBoxLayout;
+    batchRow->addWidget(batchBar_, 1);
+    batchRow->addWidget(batchCancel_);
+    layout->addLayout(batchRow);
+    batchText_ =
+        new QLabel(tr("Batch: random scenes of the form above, located one after the other."));
     batchText_->setObjectName("batchCounters");
     batchText_->setWordWrap(true);
     layout->addWidget(batchText_);
     conveyorOpen_ = new QPushButton(tr("Conveyor: play a run live..."));
     conveyorOpen_->setObjectName("conveyorOpenButton");
-    conveyorOpen_->setToolTip(tr("Parts arriving on the belt, picked on the fly (visguide run), shown frame by frame"));
+    conveyorOpen_->setToolTip(
+        tr("Parts arriving on the belt, picked on the fly (visguide run), shown frame by frame"));
     layout->addWidget(conveyorOpen_);
     connect(conveyorOpen_, &QPushButton::clicked, this, &RunPage::conveyorRequested);
 
@@ -115,7 +123,8 @@ RunPage::RunPage(StudioSession* session, QWidget* parent)
         session_->randomScene(count_->value(), unsigned(seed_->value()), touching_->value());
         seed_->setValue(seed_->value() + 1);
         table_->setRowCount(0);
-        summary_->setText(tr("New scene: %1 parts. Press Locate.").arg(session_->scene().parts.size()));
+        summary_->setText(
+            tr("New scene: %1 parts. Press Locate.").arg(session_->scene().parts.size()));
     });
     connect(locate_, &QPushButton::clicked, this, [this] { session_->locateAll(); });
     connect(session_, &StudioSession::runFinished, this, &RunPage::showRun);
@@ -130,7 +139,10 @@ void RunPage::showRun() {
         const LocationTuple t = r.X_base_obj.decompose();
         QStringList tried;
         for (const RunGripTry& t : r.tried)
-            tried << tr("grip %1 turn %2: %3").arg(t.number).arg(t.turn).arg(t.reason.isEmpty() ? tr("clear and reachable") : t.reason);
+            tried << tr("grip %1 turn %2: %3")
+                         .arg(t.number)
+                         .arg(t.turn)
+                         .arg(t.reason.isEmpty() ? tr("clear and reachable") : t.reason);
         QStringList cells = {r.model,
                              QString::number(r.score, 'f', 2),
                              QString::number(t.x, 'f', 1),
@@ -154,8 +166,14 @@ void RunPage::showRun() {
 
 void RunPage::showBatch(bool finished) {
     const BatchCounters& c = batch_->counters();
-    QString text = tr("%1 scenes: %2 parts, %3 located, %4 picked, %5 no clear grip, %6 clear but unreachable; %7 ms per scene.")
-                       .arg(c.scenes).arg(c.parts).arg(c.located).arg(c.picked).arg(c.no_clear_grip).arg(c.unreachable)
+    QString text = tr("%1 scenes: %2 parts, %3 located, %4 picked, %5 no clear grip, %6 clear but "
+                      "unreachable; %7 ms per scene.")
+                       .arg(c.scenes)
+                       .arg(c.parts)
+                       .arg(c.located)
+                       .arg(c.picked)
+                       .arg(c.no_clear_grip)
+                       .arg(c.unreachable)
                        .arg(c.scenes ? c.ms / c.scenes : 0.0, 0, 'f', 0);
     if (finished) {
         batchRun_->setEnabled(true);

@@ -19,7 +19,7 @@ class StudioSession;
 
 class RunPage : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit RunPage(StudioSession* session, QWidget* parent = nullptr);
 
     QPushButton* sceneButton() const { return scene_; }
@@ -34,11 +34,11 @@ public:
     QLabel* batchLabel() const { return batchText_; }
     QPushButton* conveyorButton() const { return conveyorOpen_; }
 
-signals:
+  signals:
     // The operator wants the conveyor page.
     void conveyorRequested();
 
-private:
+  private:
     void showRun();
     void showBatch(bool finished);
 

@@ -81,6 +81,7 @@ TeachBox::TeachBox(StudioSession* session, QWidget* parent)
             b->setObjectName(QStringLiteral("jog%1%2").arg(a).arg(s ? "Plus" : "Minus"));
             b->setAutoRepeat(true);
             b->setFocusPolicy(Qt::NoFocus);
+            b->setMinimumWidth(48);
             jog_[a][s] = b;
             grid->addWidget(b, a / 2, (a % 2) * 2 + s);
             connect(b, &QPushButton::clicked, this, [this, a, s] { jog(a, s ? +1 : -1); });
@@ -120,7 +121,10 @@ TeachBox::TeachBox(StudioSession* session, QWidget* parent)
     actions->addWidget(safe_, 1, 0);
     actions->addWidget(setSafe_, 1, 1);
     layout->addLayout(actions);
-    for (QPushButton* b : {grip_, here_, safe_, setSafe_}) b->setFocusPolicy(Qt::NoFocus);
+    for (QPushButton* b : {grip_, here_, safe_, setSafe_}) {
+        b->setFocusPolicy(Qt::NoFocus);
+        b->setMinimumWidth(60);
+    }
 
     move_ = new QLineEdit;
     move_->setObjectName("moveEdit");
@@ -138,23 +142,24 @@ TeachBox::TeachBox(StudioSession* session, QWidget* parent)
         }
     });
 
-    refusal_ = new QLabel;
-    refusal_->setObjectName("refusalLabel");
-    refusal_->setWordWrap(true);
-    refusal_->setStyleSheet("color: #c00000;");
-    refusal_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(refusal_);
-
     joints_ = new QLabel;
     joints_->setObjectName("jointsLabel");
     joints_->setTextFormat(Qt::RichText);
     joints_->setToolTip(tr("Joint positions and their limits"));
     location_ = new QLabel;
     location_->setObjectName("locationLabel");
+    location_->setTextFormat(Qt::RichText);
     location_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     location_->setToolTip(tr("The tool's location, x, y, z (mm), yaw, pitch, roll (deg)"));
     layout->addWidget(joints_);
     layout->addWidget(location_);
+    // Last, so that a long refusal wraps into the free room below without moving the controls.
+    refusal_ = new QLabel;
+    refusal_->setObjectName("refusalLabel");
+    refusal_->setWordWrap(true);
+    refusal_->setStyleSheet("color: #c00000;");
+    refusal_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(refusal_);
     layout->addStretch();
 
     // The pendant's single keys, gated like the jog keys.
@@ -243,15 +248,19 @@ void TeachBox::refresh() {
                 .arg(session_->jointLimitsText(i).toHtmlEscaped());
     html += QStringLiteral("</table>");
     joints_->setText(html);
-    // Two lines (position, then orientation) so that the dock need not be as wide as all six.
+    // Three rows (x with yaw, y with pitch, z with roll) so that the dock need not be as wide as
+    // all six.
     const LocationTuple t = session_->here().decompose();
-    location_->setText(tr("HERE  x %1  y %2  z %3\n      yaw %4  pitch %5  roll %6")
-                           .arg(t.x, 0, 'f', 2)
-                           .arg(t.y, 0, 'f', 2)
-                           .arg(t.z, 0, 'f', 2)
-                           .arg(t.yaw, 0, 'f', 2)
-                           .arg(t.pitch, 0, 'f', 2)
-                           .arg(t.roll, 0, 'f', 2));
+    const double v[6] = {t.x, t.yaw, t.y, t.pitch, t.z, t.roll};
+    static const char* name[6] = {"x", "yaw", "y", "pitch", "z", "roll"};
+    QString loc = QStringLiteral("<b>HERE</b><table cellspacing=0><tr>");
+    for (int i = 0; i < 6; ++i) {
+        if (i == 2 || i == 4) loc += QStringLiteral("</tr><tr>");
+        loc += QStringLiteral("<td>%1&nbsp;</td><td align=right>%2&nbsp;&nbsp;</td>")
+                   .arg(name[i])
+                   .arg(v[i], 0, 'f', 2);
+    }
+    location_->setText(loc + QStringLiteral("</tr></table>"));
     grip_->setText(session_->gripperClosed() ? tr("OPEN") : tr("CLOSE"));
 }
 

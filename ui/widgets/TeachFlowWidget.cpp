@@ -12,7 +12,8 @@
 
 namespace visguide::ui {
 
-TeachFlowWidget::TeachFlowWidget(StudioSession* session, QWidget* parent) : QWidget(parent), session_(session) {
+TeachFlowWidget::TeachFlowWidget(StudioSession* session, QWidget* parent)
+    : QWidget(parent), session_(session) {
     auto* layout = new QVBoxLayout(this);
     auto* row = new QHBoxLayout;
     shape_ = new QComboBox;
@@ -27,22 +28,25 @@ TeachFlowWidget::TeachFlowWidget(StudioSession* session, QWidget* parent) : QWid
     row->addWidget(clear_);
     layout->addLayout(row);
 
-    steps_ = new QListWidget;
-    steps_->setObjectName("teachSteps");
-    steps_->setSelectionMode(QAbstractItemView::NoSelection);
-    for (int i = 0; i < teachStepCount(); ++i) steps_->addItem(teachStepTitle(static_cast<TeachStep>(i)));
-    layout->addWidget(steps_, 1);
-
+    // What to do next comes first, so that a short dock cuts the list (which scrolls), not it.
     next_ = new QLabel;
     next_->setObjectName("nextHint");
     next_->setWordWrap(true);
     next_->setStyleSheet("background: #fff8d0; border: 1px solid #d8c060; padding: 6px;");
     layout->addWidget(next_);
+    steps_ = new QListWidget;
+    steps_->setObjectName("teachSteps");
+    steps_->setSelectionMode(QAbstractItemView::NoSelection);
+    for (int i = 0; i < teachStepCount(); ++i)
+        steps_->addItem(teachStepTitle(static_cast<TeachStep>(i)));
+    steps_->setMinimumHeight(60);  // scrolls in a small window; the hint below stays in view
+    layout->addWidget(steps_, 1);
 
     trace_ = new QPlainTextEdit;
     trace_->setObjectName("teachTrace");
     trace_->setReadOnly(true);
     trace_->setPlaceholderText(tr("The Fig. 4 trace of the last teaching appears here."));
+    trace_->setMinimumHeight(40);
     layout->addWidget(trace_, 1);
 
     connect(place_, &QPushButton::clicked, this, [this] {
@@ -60,12 +64,16 @@ void TeachFlowWidget::refresh() {
     for (int i = 0; i < steps_->count(); ++i) {
         auto* item = steps_->item(i);
         const bool done = i < cur || session_->teachStep() == TeachStep::Done;
-        item->setText((done ? QStringLiteral("\u2713 ") : i == cur ? QStringLiteral("\u25B6 ") : QStringLiteral("   ")) +
+        item->setText((done       ? QStringLiteral("\u2713 ")
+                       : i == cur ? QStringLiteral("\u25B6 ")
+                                  : QStringLiteral("   ")) +
                       teachStepTitle(static_cast<TeachStep>(i)));
         QFont f = item->font();
         f.setBold(i == cur);
         item->setFont(f);
-        item->setForeground(done ? QColor(30, 130, 50) : i == cur ? QColor(0, 0, 0) : QColor(120, 120, 120));
+        item->setForeground(done       ? QColor(30, 130, 50)
+                            : i == cur ? QColor(0, 0, 0)
+                                       : QColor(120, 120, 120));
     }
     next_->setText(tr("Next: %1").arg(teachStepHint(session_->teachStep())));
     trace_->setPlainText(session_->lastTeachTrace().join('\n'));

@@ -16,14 +16,14 @@ class StudioSession;
 
 class TeachFlowWidget : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit TeachFlowWidget(StudioSession* session, QWidget* parent = nullptr);
     QLabel* nextLabel() const { return next_; }
     QListWidget* stepList() const { return steps_; }
     QPushButton* placeButton() const { return place_; }
     QComboBox* shapeBox() const { return shape_; }
 
-private:
+  private:
     void refresh();
 
     StudioSession* session_;
