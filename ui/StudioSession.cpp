@@ -18,6 +18,7 @@
 #include "calib/CalibrationFit.h"
 #include "commands/ChangeGripperCommand.h"
 #include "commands/DeleteClassCommand.h"
+#include "commands/ImportClassCommand.h"
 #include "commands/RenameClassCommand.h"
 #include "commands/TeachGripCommand.h"
 #include "geometry/Frames.h"
@@ -678,6 +679,11 @@ bool StudioSession::importClass(const QString& file, QString* error) {
     try {
         const std::string name =
             ClassExchange::importClass(*db_, ss(file), ImportPolicy::FailIfExists);
+        auto record = db_->loadClass(name);
+        if (!record)
+            throw std::runtime_error("the imported class \"" + name + "\" is not in the database");
+        // On the stack as it was stored, so that undo and redo act on the database in step.
+        undo_->push(new ImportClassCommand(this, std::move(*record), file));
         emit message(tr("Imported class \"%1\".").arg(qs(name)));
     } catch (const std::exception& e) {
         if (error) *error = qs(e.what());
@@ -708,6 +714,7 @@ bool StudioSession::openDatabase(const QString& path, QString* error) {
         db_->saveCalibration("cam1", calib_.toYaml());
     }
     emit libraryChanged();
+    emit databaseChanged(db_path_);
     emit message(tr("Opened %1").arg(path));
     return true;
 }

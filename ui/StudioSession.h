@@ -162,7 +162,7 @@ class StudioSession : public QObject {
     void renameClass(const QString& from, const QString& to);  // via RenameClassCommand
     void deleteClass(const QString& name);                     // via DeleteClassCommand
     bool exportClass(const QString& name, const QString& file, QString* error);
-    bool importClass(const QString& file, QString* error);
+    bool importClass(const QString& file, QString* error);  // via ImportClassCommand
     ModelDatabase& database();
     QString databasePath() const { return db_path_; }
     bool openDatabase(const QString& path, QString* error);
@@ -195,6 +195,7 @@ class StudioSession : public QObject {
     void teachStepChanged(TeachStep step);
     void currentClassChanged(const QString& name);
     void libraryChanged();
+    void databaseChanged(const QString& path);  // another database file is open
     void gripTaught(const QString& class_name, int grip_index);
     void calibrationChanged();
     void runFinished();

@@ -4,17 +4,22 @@
 #include <QAbstractItemModelTester>
 #include <QApplication>
 #include <QComboBox>
+#include <QDialog>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QShortcut>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -549,6 +554,91 @@ class StudioWindowTest : public QObject {
         shot("teach", "layout-1024x700");
         w_->resize(before);
         QTRY_COMPARE(w_->size(), before);
+    }
+
+    // Issue 13: import is on the undo stack; Ctrl+Z after an import removes the imported class
+    // and the database and the stack stay in step ("Undo delete failed: ... already has a
+    // class" before).
+    void library_importUndoRedo_databaseAndStackInStep_issue13() {
+        ModelLibraryWidget* lib = w_->library();
+        w_->showPage("library");
+        QVERIFY(s_->hasClass("LIG"));
+        QVERIFY(QFile::exists(dir_.filePath("lig.json")));
+        lib->selectClass("LIG");
+        QTest::mouseClick(lib->deleteButton(), Qt::LeftButton);
+        QVERIFY(!s_->hasClass("LIG"));
+        const int count = s_->undoStack()->count();
+        QVERIFY(lib->importFile(dir_.filePath("lig.json")));
+        QVERIFY(s_->hasClass("LIG"));
+        QCOMPARE(s_->undoStack()->count(), count + 1);
+        QCOMPARE(lib->model()->rowCount(), 1);
+
+        QSignalSpy messages(s_.get(), &StudioSession::message);
+        w_->cameraView()->setFocus();
+        QTest::keyClick(w_.get(), Qt::Key_Z, Qt::ControlModifier);  // undo the import
+        QVERIFY(!s_->hasClass("LIG"));
+        QCOMPARE(lib->model()->rowCount(), 0);
+        QTest::keyClick(w_.get(), Qt::Key_Z, Qt::ControlModifier);  // undo the delete
+        QVERIFY(s_->hasClass("LIG"));
+        QCOMPARE(int(s_->database().loadClass("LIG")->grips.size()), 1);
+        for (const auto& m : messages)
+            QVERIFY2(!m.first().toString().contains("failed"), qPrintable(m.first().toString()));
+
+        s_->undoStack()->redo();  // delete again
+        QVERIFY(!s_->hasClass("LIG"));
+        s_->undoStack()->redo();  // import again, the same record
+        QVERIFY(s_->hasClass("LIG"));
+        QCOMPARE(int(s_->database().loadClass("LIG")->grips.size()), 1);
+        QCOMPARE(s_->undoStack()->index(), s_->undoStack()->count());
+        for (const auto& m : messages)
+            QVERIFY2(!m.first().toString().contains("failed"), qPrintable(m.first().toString()));
+        // A second import of the same class is refused and puts nothing on the stack.
+        QVERIFY(!lib->importFile(dir_.filePath("lig.json")));
+        QCOMPARE(s_->undoStack()->count(), count + 1);
+    }
+
+    // Issue 13: a Help menu with the shortcut list (from the actions) and About; the title shows
+    // the open database.
+    void help_shortcutListAboutAndTitle_issue13() {
+        QVERIFY2(w_->windowTitle().contains("models.db"), qPrintable(w_->windowTitle()));
+        QVERIFY(w_->menuBar()->findChild<QMenu*>("helpMenu"));
+        w_->findChild<QAction*>("shortcutsAction")->trigger();
+        auto* dialog = w_->findChild<QDialog*>("shortcutDialog");
+        QVERIFY(dialog && dialog->isVisible());
+        auto* table = dialog->findChild<QTableWidget*>("shortcutTable");
+        QVERIFY(table);
+        QMultiMap<QString, QString> rows;
+        for (int r = 0; r < table->rowCount(); ++r)
+            rows.insert(table->item(r, 0)->text(), table->item(r, 1)->text());
+        QCOMPARE(table->rowCount(), w_->shortcutList().size());
+        for (const JogKeyGate::Entry& e : w_->teachBox()->jogKeys()->shortcuts())
+            QVERIFY2(rows.values(e.shortcut->key().toString(QKeySequence::NativeText))
+                         .join('|')
+                         .contains(e.what),
+                     qPrintable(e.what));
+        QVERIFY(rows.value("Space").contains("gripper"));
+        QVERIFY(rows.value("Ctrl+Z").contains("Undo"));
+        QVERIFY(rows.value("Ctrl+T").contains("Teach grip"));
+        QVERIFY(rows.contains("Left") && rows.contains("PgDown"));
+        dialog->close();
+
+        w_->findChild<QAction*>("teachGuideAction")->trigger();
+        auto* guide = w_->findChild<QMessageBox*>("teachGuide");
+        QVERIFY(guide && guide->isVisible());
+        QVERIFY(guide->text().contains("HERE pt.rob") && guide->text().contains("VLOCATE"));
+        guide->close();
+        w_->findChild<QAction*>("aboutAction")->trigger();
+        auto* about = w_->findChild<QMessageBox*>("aboutBox");
+        QVERIFY(about && about->isVisible());
+        QVERIFY(about->text().contains("VisGuide Studio"));
+        about->close();
+
+        QString error;
+        QVERIFY2(s_->openDatabase(dir_.filePath("other.db"), &error), qPrintable(error));
+        QVERIFY2(w_->windowTitle().contains("other.db"), qPrintable(w_->windowTitle()));
+        QVERIFY2(s_->openDatabase(dir_.filePath("models.db"), &error), qPrintable(error));
+        QVERIFY(w_->windowTitle().startsWith("models.db"));
+        QVERIFY(s_->hasClass("LIG"));
     }
 
     void calibration_runsOffThreadToCompletion_showsResiduals() {

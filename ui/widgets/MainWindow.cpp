@@ -4,25 +4,33 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDialog>
+#include <QDir>
 #include <QDockWidget>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QResizeEvent>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
 #include <QShortcut>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTime>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include "StudioSession.h"
+#include "TeachStep.h"
 #include "widgets/CalibrationPage.h"
 #include "widgets/CameraView.h"
 #include "widgets/ConveyorPage.h"
@@ -110,6 +118,8 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     statusBar()->addPermanentWidget(cursor_);
 
     buildMenus();
+    updateTitle();
+    connect(session_, &StudioSession::databaseChanged, this, &MainWindow::updateTitle);
     connect(session_, &StudioSession::imageChanged, this, &MainWindow::refreshView);
     connect(session_, &StudioSession::clearGripChanged, this, &MainWindow::refreshView);
     connect(session_, &StudioSession::runFinished, this, &MainWindow::refreshView);
@@ -230,6 +240,7 @@ void MainWindow::buildMenus() {
     edit->addAction(redo);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName("viewMenu");
     const struct {
         const char* text;
         CameraView::Layer layer;
@@ -259,6 +270,111 @@ void MainWindow::buildMenus() {
                     QKeySequence(Qt::CTRL | Qt::Key_0));
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->setObjectName("helpMenu");
+    QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
+    keys->setObjectName("shortcutsAction");
+    keys->setShortcut(QKeySequence::HelpContents);
+    QAction* guide = help->addAction(tr("&Teach flow guide"), this, &MainWindow::showTeachGuide);
+    guide->setObjectName("teachGuideAction");
+    QAction* about = help->addAction(tr("&About VisGuide Studio"), this, &MainWindow::showAbout);
+    about->setObjectName("aboutAction");
+}
+
+QVector<QPair<QString, QString>> MainWindow::shortcutList() const {
+    // Generated from the actions and the pendant's shortcuts themselves, so it cannot drift.
+    QVector<QPair<QString, QString>> rows;
+    for (QAction* menu : menuBar()->actions()) {
+        if (!menu->menu()) continue;
+        for (QAction* a : menu->menu()->actions())
+            for (const QKeySequence& k : a->shortcuts())
+                rows.push_back({k.toString(QKeySequence::NativeText), a->text().remove('&')});
+    }
+    for (const JogKeyGate::Entry& e : teachBox_->jogKeys()->shortcuts())
+        if (e.shortcut)
+            rows.push_back({e.shortcut->key().toString(QKeySequence::NativeText),
+                            e.what + tr(" (teach box or camera view focused)")});
+    for (QPushButton* b : findChildren<QPushButton*>())
+        if (!b->shortcut().isEmpty())
+            rows.push_back(
+                {b->shortcut().toString(QKeySequence::NativeText), b->text().remove('&')});
+    rows.push_back({tr("Ctrl+click"), tr("Place the teach flow's shape in the camera view")});
+    rows.push_back(
+        {tr("Wheel / + / - / 0"), tr("Zoom the camera view in, out, fit (view focused)")});
+    return rows;
+}
+
+void MainWindow::showShortcuts() {
+    auto* dialog = findChild<QDialog*>("shortcutDialog");
+    if (!dialog) {
+        dialog = new QDialog(this);
+        dialog->setObjectName("shortcutDialog");
+        dialog->setWindowTitle(tr("Keyboard shortcuts"));
+        auto* layout = new QVBoxLayout(dialog);
+        auto* table = new QTableWidget(0, 2);
+        table->setObjectName("shortcutTable");
+        table->setHorizontalHeaderLabels({tr("Key"), tr("Action")});
+        table->horizontalHeader()->setStretchLastSection(true);
+        table->verticalHeader()->hide();
+        table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        layout->addWidget(table);
+        dialog->resize(560, 520);
+    }
+    auto* table = dialog->findChild<QTableWidget*>("shortcutTable");
+    const auto rows = shortcutList();
+    table->setRowCount(rows.size());
+    for (int r = 0; r < rows.size(); ++r) {
+        table->setItem(r, 0, new QTableWidgetItem(rows[r].first));
+        table->setItem(r, 1, new QTableWidgetItem(rows[r].second));
+    }
+    table->resizeColumnToContents(0);
+    dialog->show();
+    dialog->raise();
+}
+
+void MainWindow::showTeachGuide() {
+    QString html =
+        tr("<p>Teaching a grip follows section 4 of the paper; each step is ticked by "
+           "the action that does it.</p><ol>");
+    for (int i = 0; i < teachStepCount() - 1; ++i) {
+        const auto step = static_cast<TeachStep>(i);
+        QString title = teachStepTitle(step);
+        title.remove(QRegularExpression(QStringLiteral("^\\d+\\.\\s*")));
+        html += QStringLiteral("<li><b>%1</b>").arg(title.toHtmlEscaped());
+        if (i == 0 || teachStepHint(step) != teachStepHint(static_cast<TeachStep>(i - 1)))
+            html += QStringLiteral("<br>%1").arg(teachStepHint(step).toHtmlEscaped());
+        html += QStringLiteral("</li>");
+    }
+    html += QStringLiteral("</ol>");
+    auto* box =
+        new QMessageBox(QMessageBox::Information, tr("Teach flow"), html, QMessageBox::Close, this);
+    box->setObjectName("teachGuide");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+
+void MainWindow::showAbout() {
+    auto* box = new QMessageBox(
+        QMessageBox::NoIcon, tr("About VisGuide Studio"),
+        tr("<h3>VisGuide Studio</h3><p>Teach vision-guided grasps on a simulated SCARA cell: the "
+           "camera view, the teach box, the gripper panel with the clear-grip test and Gs_m "
+           "(Fig. 7), the model library, calibration and the conveyor run.</p><p>Database: %1</p>"
+           "<p>Qt %2</p>")
+            .arg(session_->databasePath().toHtmlEscaped(), QString::fromLatin1(qVersion())),
+        QMessageBox::Close, this);
+    box->setObjectName("aboutBox");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+
+void MainWindow::updateTitle() {
+    // The open database in the title: its file name first, the folder after it.
+    const QFileInfo db(session_->databasePath());
+    setWindowTitle(tr("%1 (%2) - VisGuide Studio")
+                       .arg(db.fileName(), QDir::toNativeSeparators(db.absolutePath())));
 }
 
 void MainWindow::showPage(const QString& name) {

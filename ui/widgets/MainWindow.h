@@ -5,7 +5,9 @@
 // asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo),
 // View (overlays, zoom, docks). Window layout and overlay choices persist in QSettings.
 #include <QMainWindow>
+#include <QPair>
 #include <QString>
+#include <QVector>
 
 class QDockWidget;
 class QLabel;
@@ -41,6 +43,11 @@ class MainWindow : public QMainWindow {
     QPlainTextEdit* messageLog() const { return log_; }
     // Brings a docked page to the front: "teach", "library", "calibration", "run", "conveyor".
     void showPage(const QString& name);
+    // Every keyboard shortcut and what it does (Help > Keyboard shortcuts), from the actions.
+    QVector<QPair<QString, QString>> shortcutList() const;
+    void showShortcuts();
+    void showTeachGuide();
+    void showAbout();
 
   protected:
     void closeEvent(QCloseEvent* e) override;
@@ -53,6 +60,7 @@ class MainWindow : public QMainWindow {
     void restoreSettings();
     void saveSettings() const;
     void refreshView();
+    void updateTitle();
     void showCursor(QPointF uv, bool inside);
 
     StudioSession* session_;
