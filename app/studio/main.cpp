@@ -8,17 +8,17 @@
 //                      a "no clear grip" in view
 // Exit 0 on success, 2 on bad arguments, 1 when the cell or database cannot be opened.
 #include <QApplication>
-#include <QStringList>
-#include <QCommandLineParser>
 #include <QComboBox>
+#include <QCommandLineParser>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QEventLoop>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSpinBox>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStandardPaths>
+#include <QStringList>
 #include <QTimer>
 #include <cstdio>
 
@@ -31,8 +31,8 @@ namespace {
 
 // Plays a short fast run on the conveyor page and returns once the page shows a frame worth a
 // screenshot: past 40 % of the run, with at least one instance given a grip and one with no
-// clear grip well inside the image (else the run's last frame). The run is left going; the window's destruction
-// cancels it.
+// clear grip well inside the image (else the run's last frame). The run is left going; the window's
+// destruction cancels it.
 void playConveyorForScreenshot(visguide::ui::ConveyorPage* page) {
     using visguide::ui::ConveyorFrame;
     using visguide::ui::ConveyorRunJob;
@@ -47,7 +47,8 @@ void playConveyorForScreenshot(visguide::ui::ConveyorPage* page) {
         const bool halfway = page->progressBar()->value() >= 0.4 * page->progressBar()->maximum();
         int blockedInView = 0;  // a "no clear grip" cross away from the image border
         for (const auto& inst : f.overlay.instances)
-            if (inst.blocked && inst.uv_obj.y() > 0.15 * f.image.height() && inst.uv_obj.y() < 0.85 * f.image.height())
+            if (inst.blocked && inst.uv_obj.y() > 0.15 * f.image.height() &&
+                inst.uv_obj.y() < 0.85 * f.image.height())
                 ++blockedInView;
         if (!done && halfway && f.with_grip > 0 && blockedInView > 0) {
             done = true;
@@ -70,14 +71,16 @@ int main(int argc, char** argv) {
     QStringList args;
     for (int i = 0; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
     QCommandLineParser parser;
-    parser.setApplicationDescription("VisGuide Studio: teach grasping models on the simulated cell.");
+    parser.setApplicationDescription(
+        "VisGuide Studio: teach grasping models on the simulated cell.");
     parser.addHelpOption();
     QCommandLineOption dbOpt("db", "Model database file.", "FILE");
     QCommandLineOption shotOpt("screenshot", "Render the main window to FILE and exit.", "FILE");
-    QCommandLineOption pageOpt("page",
-                               "With --screenshot: the page in front (teach, library, calibration, run, conveyor; "
-                               "conveyor is captured during a short live run).",
-                               "NAME");
+    QCommandLineOption pageOpt(
+        "page",
+        "With --screenshot: the page in front (teach, library, calibration, run, conveyor; "
+        "conveyor is captured during a short live run).",
+        "NAME");
     parser.addOption(dbOpt);
     parser.addOption(shotOpt);
     parser.addOption(pageOpt);
@@ -90,23 +93,27 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!parser.positionalArguments().isEmpty()) {
-        std::fprintf(stderr, "visguide-studio: unexpected argument '%s'\n", qPrintable(parser.positionalArguments().first()));
+        std::fprintf(stderr, "visguide-studio: unexpected argument '%s'\n",
+                     qPrintable(parser.positionalArguments().first()));
         return 2;
     }
     const QString page = parser.value(pageOpt);
     const QStringList pages = {"teach", "library", "calibration", "run", "conveyor"};
     if (parser.isSet(pageOpt) && (!pages.contains(page) || !parser.isSet(shotOpt))) {
-        std::fprintf(stderr, "visguide-studio: --page takes one of %s, with --screenshot\n", qPrintable(pages.join(", ")));
+        std::fprintf(stderr, "visguide-studio: --page takes one of %s, with --screenshot\n",
+                     qPrintable(pages.join(", ")));
         return 2;
     }
     // With no display at all, run offscreen and leave a screenshot instead of failing.
     QString shotFile = parser.value(shotOpt);
-    const bool noDisplay = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+    const bool noDisplay =
+        qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && (!shotFile.isEmpty() || noDisplay)) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
         if (shotFile.isEmpty()) {
             shotFile = "visguide-studio.png";
-            std::fprintf(stderr, "visguide-studio: no display; rendering offscreen into %s\n", qPrintable(shotFile));
+            std::fprintf(stderr, "visguide-studio: no display; rendering offscreen into %s\n",
+                         qPrintable(shotFile));
         }
     }
     QApplication app(argc, argv);
@@ -125,14 +132,15 @@ int main(int argc, char** argv) {
     try {
         session = std::make_unique<visguide::ui::StudioSession>(db);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "visguide-studio: cannot open the cell with database %s: %s\n", qPrintable(db), e.what());
+        std::fprintf(stderr, "visguide-studio: cannot open the cell with database %s: %s\n",
+                     qPrintable(db), e.what());
         return 1;
     }
     visguide::ui::MainWindow window(session.get());
 
     if (!shotFile.isEmpty()) {
         const QString file = shotFile;
-        window.resize(1600, 1000);
+        window.resize(1280, 800);  // the README's screenshots: the layout at 1280x800
         window.show();
         QApplication::processEvents();
         if (!page.isEmpty()) {

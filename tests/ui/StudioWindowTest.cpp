@@ -1,6 +1,7 @@
 // VisGuide Studio end to end through its real widgets (issue 5): QTest key and mouse events on
 // the main window over the simulated sample cell, QSignalSpy on the session, the database checked
 // on disk. Screenshots of every page go to VISGUIDE_BINARY_DIR/screenshots/ for review.
+#include <QAbstractButton>
 #include <QAbstractItemModelTester>
 #include <QApplication>
 #include <QComboBox>
@@ -83,6 +84,20 @@ class StudioWindowTest : public QObject {
             *why = w->objectName() + " hidden";
             return false;
         }
+        // Its own text is not cut either: a label that does not wrap and a button get at least the
+        // width their text needs.
+        const auto* label = qobject_cast<const QLabel*>(w);
+        const auto* button = qobject_cast<const QAbstractButton*>(w);
+        const int need = button ? w->fontMetrics().horizontalAdvance(button->text()) + 8
+                         : label && !label->wordWrap() ? w->minimumSizeHint().width()
+                                                       : 0;
+        if (w->width() < need) {
+            *why = QStringLiteral("%1 is %2 px wide, its text needs %3")
+                       .arg(w->objectName())
+                       .arg(w->width())
+                       .arg(need);
+            return false;
+        }
         for (const QWidget* a = w->parentWidget(); a; a = a->parentWidget()) {
             const QRect r(w->mapTo(a, QPoint(0, 0)), w->size());
             if (!a->rect().contains(r)) {
@@ -103,6 +118,9 @@ class StudioWindowTest : public QObject {
     }
     void checkLayoutAt(int width, int height) {
         w_->showPage("teach");
+        // As an operator sizes the window: from a larger one down to this size.
+        w_->resize(width + 320, height + 200);
+        QTRY_COMPARE(w_->size(), QSize(width + 320, height + 200));
         w_->resize(width, height);
         QTRY_COMPARE(w_->size(), QSize(width, height));
         QCoreApplication::processEvents();
@@ -148,7 +166,7 @@ class StudioWindowTest : public QObject {
         QVERIFY(dir_.isValid());
         s_ = std::make_unique<StudioSession>(dir_.filePath("models.db"));
         w_ = std::make_unique<MainWindow>(s_.get());
-        w_->resize(1600, 1000);
+        w_->resize(1280, 800);  // the README's screenshots show this size
         w_->show();
         QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
         shot("teach");

@@ -65,7 +65,7 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     // columns then fit the height of a 700 px window with every control in view.
     QDockWidget* gripperDock =
         addDock(tr("Gripper (Fig. 7)"), "gripperDock", gripper_, Qt::LeftDockWidgetArea);
-    libraryDock_ = addDock(tr("Model library"), "libraryDock", library_, Qt::LeftDockWidgetArea);
+    libraryDock_ = addDock(tr("Library"), "libraryDock", library_, Qt::LeftDockWidgetArea);
     calibrationDock_ =
         addDock(tr("Calibration"), "calibrationDock", calibration_, Qt::LeftDockWidgetArea);
     runDock_ = addDock(tr("Run"), "runDock", run_, Qt::LeftDockWidgetArea);
@@ -77,8 +77,8 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     log_->setObjectName("messageLog");
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(2000);
-    logDock_ = addDock(tr("Log"), "logDock", log_, Qt::LeftDockWidgetArea);
-    tabifyDockWidget(runDock_, logDock_);
+    // Under the teach box, in view while teaching.
+    logDock_ = addDock(tr("Log"), "logDock", log_, Qt::RightDockWidgetArea);
     flowDock_->raise();
 
     // The live conveyor wants width (its own camera view beside the counters): under the
@@ -159,7 +159,7 @@ class DockScrollArea : public QScrollArea {
     explicit DockScrollArea(bool keep_height) : keep_height_(keep_height) {}
     QSize minimumSizeHint() const override {
         const QSize page = widget() ? widget()->minimumSizeHint() : QSize();
-        int height = 80;
+        int height = 48;
         if (keep_height_ && widget()) {
             // Wrapped labels are tallest at the narrowest width.
             height = page.height();

@@ -1,6 +1,7 @@
 #include "widgets/TeachBox.h"
 
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -36,6 +37,12 @@ TeachBox::TeachBox(StudioSession* session, QWidget* parent)
     indicator_->setToolTip(
         tr("The jog, gripper and HERE keys act only while the teach box or the camera view has "
            "keyboard focus, or while \"Jog keys everywhere\" is on."));
+    {
+        // As wide as its widest text, so that the box does not change width when keys go live.
+        QFont bold = indicator_->font();
+        bold.setBold(true);
+        indicator_->setMinimumWidth(QFontMetrics(bold).horizontalAdvance(tr("JOG KEYS LIVE")) + 12);
+    }
     everywhere_ = new QPushButton(tr("Everywhere"));
     everywhere_->setObjectName("jogKeysToggle");
     everywhere_->setCheckable(true);

@@ -39,6 +39,7 @@ TeachFlowWidget::TeachFlowWidget(StudioSession* session, QWidget* parent)
     steps_->setSelectionMode(QAbstractItemView::NoSelection);
     for (int i = 0; i < teachStepCount(); ++i)
         steps_->addItem(teachStepTitle(static_cast<TeachStep>(i)));
+    steps_->setWordWrap(true);
     steps_->setMinimumHeight(60);  // scrolls in a small window; the hint below stays in view
     layout->addWidget(steps_, 1);
 
