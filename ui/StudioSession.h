@@ -76,7 +76,7 @@ struct RunInstance {
     int grip = 0;  // 1-based number of the chosen grip, 0 when none
     int turn = 0;
     std::optional<Location> pick;  // x_n^0 of the chosen grip
-    QString why;   // when none: the first grip's reason (which finger covers what, or unreachable)
+    QString why;  // when none: the first grip's reason (which finger covers what, or unreachable)
     QVector<RunGripTry> tried;
 };
 
@@ -87,7 +87,7 @@ struct ClassSummary {
 
 class StudioSession : public QObject {
     Q_OBJECT
-public:
+  public:
     // Opens (creating if needed) the model database at db_path and builds the sample cell.
     explicit StudioSession(const QString& db_path, QObject* parent = nullptr);
     ~StudioSession() override;
@@ -129,13 +129,18 @@ public:
     // The paper's CLOSEI / OPENI / CLOSEI as one action when open, OPENI when closed.
     void toggleGripper();
     bool gripperClosed() const { return closed_; }
-    Location recordHere();  // HERE pt.rob
+    // HERE pt.rob; it ticks step 4 when the gripper is closed on the part (step 3 done).
+    Location recordHere();
+    // Where the tool starts: in view, above the sample strip.
+    Location startLocation() const;
     std::optional<Location> ptRob() const { return pt_rob_; }
 
     // --- the gripper panel ----------------------------------------------------------------
     GripperSettings gripper() const { return gripper_; }
-    // Through ChangeGripperCommand so that it can be undone.
+    // Through ChangeGripperCommand so that it can be undone; a finger count the engine does not
+    // support is refused in one line.
     void changeGripper(const GripperSettings& s);
+    static QVector<int> supportedFingerCounts();
     void applyGripper(const GripperSettings& s);  // what the command calls
     ClearGripState clearGrip() const { return clear_; }
 
@@ -143,9 +148,12 @@ public:
     TeachStep teachStep() const { return step_; }
     QString currentClass() const { return class_; }
     void setCurrentClass(const QString& name);
-    // Steps 4-12 and the store: HERE, move away, locate, compute, then TeachGripCommand.
-    // Returns false with a message when the clear-grip test or a step fails.
+    // Steps 5-12 and the store: move away, locate, compute, then TeachGripCommand, from the
+    // operator's HERE with the gripper closed. Returns false with a one-line message when a step
+    // before it is not done, the clear-grip test or a step fails.
     bool teachGrip();
+    // Why "Teach grip" cannot run now (one line), empty when it can.
+    QString teachBlocker() const;
     QStringList lastTeachTrace() const { return trace_; }
 
     // --- the model library (what the undo commands call) ---------------------------------
@@ -154,7 +162,7 @@ public:
     void renameClass(const QString& from, const QString& to);  // via RenameClassCommand
     void deleteClass(const QString& name);                     // via DeleteClassCommand
     bool exportClass(const QString& name, const QString& file, QString* error);
-    bool importClass(const QString& file, QString* error);
+    bool importClass(const QString& file, QString* error);  // via ImportClassCommand
     ModelDatabase& database();
     QString databasePath() const { return db_path_; }
     bool openDatabase(const QString& path, QString* error);
@@ -171,8 +179,13 @@ public:
     QVector<RunInstance> lastRun() const { return run_; }
 
     void notify(const QString& text) { emit message(text); }
+    // A refusal the views found (a location that does not parse): to the status bar and log.
+    void refuse(const QString& why) {
+        emit refused(why);
+        emit message(why);
+    }
 
-signals:
+  signals:
     void sceneChanged();
     void imageChanged();
     void robotMoved();
@@ -182,16 +195,18 @@ signals:
     void teachStepChanged(TeachStep step);
     void currentClassChanged(const QString& name);
     void libraryChanged();
+    void databaseChanged(const QString& path);  // another database file is open
     void gripTaught(const QString& class_name, int grip_index);
     void calibrationChanged();
     void runFinished();
     void refused(const QString& why);
     void message(const QString& text);
 
-private:
+  private:
     void refreshImage();
     void refreshClearGrip();
     void setStep(TeachStep s);
+    void robotMovedByOperator();
 
     QString db_path_;
     std::unique_ptr<StudioCell> cell_;

@@ -2,12 +2,16 @@
 // MainWindow: VisGuide Studio's frame. The camera view in the centre; the teach flow, teach box
 // and gripper panel (Fig. 7) docked beside it; the model library, calibration and run pages
 // docked below; the conveyor page (a run played live) docked under the camera view, hidden until
-// asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo), View (overlays, zoom, docks).
-// Window layout and overlay choices persist in QSettings.
+// asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo),
+// View (overlays, zoom, docks). Window layout and overlay choices persist in QSettings.
 #include <QMainWindow>
+#include <QPair>
+#include <QString>
+#include <QVector>
 
 class QDockWidget;
 class QLabel;
+class QPlainTextEdit;
 
 namespace visguide::ui {
 
@@ -23,7 +27,7 @@ class TeachFlowWidget;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(StudioSession* session, QWidget* parent = nullptr);
 
     CameraView* cameraView() const { return view_; }
@@ -35,18 +39,28 @@ public:
     RunPage* runPage() const { return run_; }
     ConveyorPage* conveyorPage() const { return conveyor_; }
     QLabel* cursorLabel() const { return cursor_; }
+    QLabel* jogKeysIndicator() const { return jogIndicator_; }
+    QPlainTextEdit* messageLog() const { return log_; }
     // Brings a docked page to the front: "teach", "library", "calibration", "run", "conveyor".
     void showPage(const QString& name);
+    // Every keyboard shortcut and what it does (Help > Keyboard shortcuts), from the actions.
+    QVector<QPair<QString, QString>> shortcutList() const;
+    void showShortcuts();
+    void showTeachGuide();
+    void showAbout();
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
-private:
-    QDockWidget* addDock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
+  private:
+    QDockWidget* addDock(const QString& title, const QString& name, QWidget* w,
+                         Qt::DockWidgetArea area);
     void buildMenus();
     void restoreSettings();
     void saveSettings() const;
     void refreshView();
+    void updateTitle();
     void showCursor(QPointF uv, bool inside);
 
     StudioSession* session_;
@@ -63,7 +77,12 @@ private:
     QDockWidget* runDock_;
     QDockWidget* conveyorDock_;
     QDockWidget* flowDock_;
+    QDockWidget* teachBoxDock_;
     QLabel* cursor_;
+    QLabel* jogIndicator_;
+    QPlainTextEdit* log_;
+    QDockWidget* logDock_;
+    QString lastLogged_;
 };
 
 }  // namespace visguide::ui
