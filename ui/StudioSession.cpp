@@ -682,8 +682,10 @@ bool StudioSession::exportClass(const QString& name, const QString& file, QStrin
 
 bool StudioSession::importClass(const QString& file, QString* error) {
     try {
-        const std::string name =
-            ClassExchange::importClass(*db_, ss(file), ImportPolicy::FailIfExists);
+        // The model must be one the finder can search with, as the command line's import asks.
+        const std::string name = ClassExchange::importClass(
+            *db_, ss(file), ImportPolicy::FailIfExists, std::nullopt,
+            [](const std::string& model_json) { (void)ShapeModel::fromJson(model_json); });
         auto record = db_->loadClass(name);
         if (!record)
             throw std::runtime_error("the imported class \"" + name + "\" is not in the database");

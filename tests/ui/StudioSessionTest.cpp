@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include "StudioSession.h"
+#include "store/ClassExchange.h"
 #include "store/ModelDatabase.h"
 
 using namespace visguide;
@@ -29,6 +30,34 @@ class StudioSessionTest : public QObject {
         QVERIFY(!s_->cameraImage().isNull());
         // The calibration is stored with the database for the next start.
         QVERIFY(s_->database().calibrationYaml("cam1").has_value());
+    }
+
+    void importClass_craftedModelIsRefusedAndNothingStored_issue12() {
+        // LIG from the sample database, its model's radius made absurd (1e30 px hung the finder).
+        const QString good = dir_.filePath("lig.json"), bad = dir_.filePath("lig_bad.json");
+        {
+            const ModelDatabase sample = ModelDatabase::open(
+                QStringLiteral(VISGUIDE_SAMPLES_DIR "/cell/models.db").toStdString(),
+                OpenMode::ReadOnly);
+            ClassExchange::exportClass(sample, "LIG", good.toStdString());
+        }
+        QFile in(good);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(in.readAll());
+        const QRegularExpression radius("\"radius_px\"\\s*:\\s*[-0-9.eE+]+");
+        QVERIFY(text.contains(radius));
+        text.replace(radius, "\"radius_px\": 1e30");
+        QFile out(bad);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(text.toUtf8());
+        out.close();
+        const auto before = s_->database().classNames().size();
+        const int undo_count = s_->undoStack()->count();
+        QString error;
+        QVERIFY(!s_->importClass(bad, &error));
+        QVERIFY2(error.contains("radius"), qPrintable(error));
+        QCOMPARE(s_->database().classNames().size(), before);
+        QCOMPARE(s_->undoStack()->count(), undo_count);
     }
 
     void jog_worldX_movesToolByStep() {
