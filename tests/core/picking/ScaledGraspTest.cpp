@@ -1,10 +1,9 @@
 // Grips on parts of another size than the trained one (issue 10): a grip is a point on the part,
 // so on an instance measured at scale s its offset from the model frame scales by s, while the
 // fingers, the opening and z_off stay the gripper's. The sample cell's TE is taught at its own
-// size; tees 4% smaller and larger are rendered at new poses, and the pick the planner computes
-// must land on the taught point of the scaled part.
+// size; tees 4% and 10% smaller and larger are rendered at new poses, and the pick the planner
+// computes must land on the taught point of the scaled part.
 #include <QtTest>
-
 #include <cmath>
 
 #include "camera/SceneRenderer.h"
@@ -31,7 +30,7 @@ std::shared_ptr<const PartShape> scaled(const PartShape& shape, double k) {
 class ScaledGraspTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void offsetsScaleWithTheInstance() {
         GraspStyle gs;
         gs.x_off = 20;
@@ -72,6 +71,8 @@ private slots:
         QTest::newRow("0.96 at 40 deg") << 0.96 << 40.0;
         QTest::newRow("1.04 at -70 deg") << 1.04 << -70.0;
         QTest::newRow("1.00 at 130 deg") << 1.00 << 130.0;
+        QTest::newRow("0.90 at 10 deg") << 0.90 << 10.0;
+        QTest::newRow("1.10 at -150 deg") << 1.10 << -150.0;
     }
 
     void picksLandOnTheTaughtPointOfAScaledPart() {
@@ -97,8 +98,10 @@ private slots:
         const PickPlan plan = planner.plan(image);
         QCOMPARE(plan.instances.size(), size_t(1));
         const InstancePlan& ip = plan.instances.front();
-        QVERIFY2(std::abs(ip.instance.scale - size) < 0.005,
-                 qPrintable(QString("measured scale %1, rendered %2").arg(ip.instance.scale).arg(size)));
+        // The issue's targets: scale within 0.2%, grasps within 0.05 mm.
+        QVERIFY2(
+            std::abs(ip.instance.scale / size - 1) < 0.002,
+            qPrintable(QString("measured scale %1, rendered %2").arg(ip.instance.scale).arg(size)));
 
         const Location X_base_part = Location::trans(pose.x, pose.y, cell.table_z, pose.theta_deg);
         QCOMPARE(ip.grips.size(), te.X_part_tool.size());
@@ -106,23 +109,24 @@ private slots:
             // The taught tool point on the part, the part scaled about its own frame.
             const Eigen::Vector3d p_part_tool = te.X_part_tool[g].translation();
             const Eigen::Vector3d p_base_true =
-                X_base_part * Eigen::Vector3d(size * p_part_tool.x(), size * p_part_tool.y(),
-                                              p_part_tool.z());
+                X_base_part *
+                Eigen::Vector3d(size * p_part_tool.x(), size * p_part_tool.y(), p_part_tool.z());
             const Eigen::Vector3d p_base_pick = ip.grips[g].X_base_tool.translation();
             const double err = (p_base_pick.head<2>() - p_base_true.head<2>()).norm();
-            QVERIFY2(err < 0.12, qPrintable(QString("grip %1: pick %2 mm from the taught point")
-                                                .arg(g + 1)
-                                                .arg(err)));
+            qInfo("size %.2f grip %zu: pick %.4f mm from the taught point", size, g + 1, err);
+            QVERIFY2(err < 0.05,
+                     qPrintable(
+                         QString("grip %1: pick %2 mm from the taught point").arg(g + 1).arg(err)));
             QVERIFY(std::abs(p_base_pick.z() - p_base_true.z()) < 0.05);  // z does not scale
-            // Placed as on the trained size, the same grip would miss by the offset's 4%.
+            // Placed as on the trained size, the same grip would miss by 4-10% of the offset.
             if (std::abs(size - 1) > 0.01) {
                 const Eigen::Vector2d uv(ip.instance.u, ip.instance.v);
                 const Location unscaled = graspToolInBase(
                     cell.calib.X_base_vis(),
-                    instanceObjectFrame(te.grips[g].gs, cell.calib.pixelToVis(uv),
-                                        cell.calib.pixelAngleToVisDeg(uv, ip.instance.angle_deg) +
-                                            360.0 * ip.grips[g].turn /
-                                                std::max(1, ip.instance.symmetry_order)),
+                    instanceObjectFrame(
+                        te.grips[g].gs, cell.calib.pixelToVis(uv),
+                        cell.calib.pixelAngleToVisDeg(uv, ip.instance.angle_deg) +
+                            360.0 * ip.grips[g].turn / std::max(1, ip.instance.symmetry_order)),
                     te.grips[g].gs);
                 const double unscaled_err =
                     (unscaled.translation().head<2>() - p_base_true.head<2>()).norm();
