@@ -17,6 +17,8 @@
 #include "grasp/GraspFrames.h"
 #include "grasp/SymmetricTurns.h"
 #include "robot/JointMotion.h"
+#include "robot/ReachError.h"
+#include "robot/ScaraKinematics.h"
 #include "robot/StraightMotion.h"
 #include "vision/FindResult.h"
 #include "vision/ObjectFinder.h"
@@ -190,6 +192,20 @@ RunReport PickingCell::run() {
             [&](const Location&, const Location& to) { return jointTime(q_from, to); });
         return from.plan(t_from, forwardKinematics(robot, q_from, cell_.X_flange_tool), approach,
                          kDwellS);
+    };
+    // Up from the grasp, moving on with the belt for 0.1 s; where that would leave the arm's
+    // reach (a fast belt carries the part to its edge), straight up.
+    auto departFrom = [&](const JointVector& q_grasp) {
+        const Location X_grasp = forwardKinematics(robot, q_grasp, cell_.X_flange_tool);
+        try {
+            return StraightMotion(
+                robot, q_grasp,
+                X_grasp.shift(v_belt_base.x() * 0.1, v_belt_base.y() * 0.1, cfg.approach_height_mm),
+                arm, cell_.X_flange_tool, cfg.robot_speed_percent);
+        } catch (const ReachError&) {
+            return StraightMotion(robot, q_grasp, X_grasp.shift(0, 0, cfg.approach_height_mm), arm,
+                                  cell_.X_flange_tool, cfg.robot_speed_percent);
+        }
     };
     // The class's bin: its place location, in joints reached from q_near.
     auto binJoints = [&](const std::string& class_name, const JointVector& q_near) {
@@ -428,6 +444,14 @@ RunReport PickingCell::run() {
             }
             const ServoResult sr =
                 servo.run(q_app, icpt.t_meet, X_vis_obj, X_obj_tool, v_belt_base);
+            // On a fast belt the servo can follow a part out of the arm's joint range before it
+            // closes: the controller stops there, and the part is missed, not grasped.
+            try {
+                checkJointLimits(robot, sr.q);
+            } catch (const ReachError&) {
+                ti.outcome = Outcome::Missed;
+                continue;
+            }
             if (sr.converged) converged++;
             const Location X_tool_true = servo.trueTool(sr.q);
             const double t_grasp = sr.t_end;
@@ -504,11 +528,7 @@ RunReport PickingCell::run() {
             }
             // Depart straight up, then to the class's bin and open.
             const double t_close = t_grasp + cfg.close_time_s;
-            const Location X_depart =
-                forwardKinematics(robot, sr.q, cell_.X_flange_tool)
-                    .shift(v_belt_base.x() * 0.1, v_belt_base.y() * 0.1, cfg.approach_height_mm);
-            const StraightMotion depart(robot, sr.q, X_depart, arm, cell_.X_flange_tool,
-                                        cfg.robot_speed_percent);
+            const StraightMotion depart = departFrom(sr.q);
             const JointVector q_bin = binJoints(tr.class_name, depart.to());
             const double to_bin =
                 JointMotion(robot, depart.to(), q_bin, cfg.robot_speed_percent).duration();

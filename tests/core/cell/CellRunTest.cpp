@@ -22,18 +22,19 @@ int tally(const RunReport& r) {
 
 class CellRunTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void shortRun_countersAddUp_andClearGripAvoidsCollisions() {
         PickingCellConfig cfg;
         cfg.parts = 30;
         cfg.seed = 3;
         cfg.touching_share = 0.4;
         RunReport r = PickingCell(sampleCell(), cfg).run();
-        qInfo("seen %d picked %d skipped %d missed %d collisions %d failed %d not seen %d, "
-              "error mean %.2f max %.2f mm, %.1f picks/min, speed-up %.1f",
-              r.parts_seen, r.picked, r.skipped_no_clear_grip, r.missed, r.collisions,
-              r.grasp_failed, r.not_seen, r.grasp_error_mean_mm, r.grasp_error_max_mm,
-              r.picks_per_min, r.sim_speedup);
+        qInfo(
+            "seen %d picked %d skipped %d missed %d collisions %d failed %d not seen %d, "
+            "error mean %.2f max %.2f mm, %.1f picks/min, speed-up %.1f",
+            r.parts_seen, r.picked, r.skipped_no_clear_grip, r.missed, r.collisions, r.grasp_failed,
+            r.not_seen, r.grasp_error_mean_mm, r.grasp_error_max_mm, r.picks_per_min,
+            r.sim_speedup);
         QCOMPARE(tally(r), 30);
         QCOMPARE(r.collisions, 0);
         QVERIFY(r.parts_seen >= 27);
@@ -45,6 +46,22 @@ private slots:
         QCOMPARE(again.picked, r.picked);
         QCOMPARE(again.skipped_no_clear_grip, r.skipped_no_clear_grip);
         QCOMPARE(again.grasp_error_max_mm, r.grasp_error_max_mm);
+    }
+
+    void fastBelt_completesAndReportsWhatTheArmCouldNotFollow_issue12() {
+        // 500 mm/s is a valid belt speed the arm cannot keep up with: the run aborted with a
+        // reach error (the servo followed a part out of the joint range, the depart left the
+        // reach). Now such picks are missed and the run reports them.
+        PickingCellConfig cfg;
+        cfg.parts = 20;
+        cfg.seed = 1;
+        cfg.belt_speed_mm_s = 500;
+        const RunReport r = PickingCell(sampleCell(), cfg).run();
+        qInfo("500 mm/s: seen %d picked %d missed %d failed %d collisions %d", r.parts_seen,
+              r.picked, r.missed, r.grasp_failed, r.collisions);
+        QCOMPARE(tally(r), 20);
+        QCOMPARE(r.collisions, 0);
+        QVERIFY(r.missed > 0);
     }
 
     void liveEvents_reportEveryImageAndGrasp_withTalliesMatchingTheReport() {
