@@ -73,17 +73,23 @@ CandidateArbiter::CandidateArbiter(const Segmentation& level1, cv::Mat grey_leve
     }
 }
 
-void CandidateArbiter::findBrightPixels() const {
-    if (!distance_to_bright_.empty()) return;
-    const cv::Mat bright = (normalized_ < -kGlareContrast) | (grey_ >= kSaturatedGrey);
-    cv::distanceTransform(~bright, distance_to_bright_, cv::DIST_L2, 3);
+bool CandidateArbiter::nearBrightPixel(const cv::Point& p, double rim) const {
+    const int r = static_cast<int>(std::floor(rim));
+    const double rim2 = rim * rim;
+    for (int y = std::max(0, p.y - r); y <= std::min(grey_.rows - 1, p.y + r); ++y) {
+        const float* n = normalized_.ptr<float>(y);
+        const uchar* g = grey_.ptr<uchar>(y);
+        const double dy2 = double(y - p.y) * (y - p.y);
+        for (int x = std::max(0, p.x - r); x <= std::min(grey_.cols - 1, p.x + r); ++x) {
+            if (dy2 + double(x - p.x) * (x - p.x) > rim2) continue;
+            if (n[x] < -kGlareContrast || g[x] >= kSaturatedGrey) return true;
+        }
+    }
+    return false;
 }
 
 bool CandidateArbiter::isGlare(const cv::Point& p, double max_patch, double rim) const {
-    if (!normalized_.empty()) {
-        findBrightPixels();
-        if (distance_to_bright_.at<float>(p) <= rim) return true;
-    }
+    if (!normalized_.empty() && nearBrightPixel(p, rim)) return true;
     labelBackground();
     const int area = enclosed_area_[static_cast<size_t>(background_labels_.at<int>(p))];
     return area >= 0 && area <= max_patch;

@@ -54,10 +54,11 @@ class CandidateArbiter {
     static constexpr int kSaturatedGrey = 250;
     static constexpr double kGlareRim = 0.12;
     bool isGlare(const cv::Point& p, double max_patch, double rim) const;
-    void findBrightPixels() const;        // once per frame, when first needed
-    mutable cv::Mat distance_to_bright_;  // CV_32F, level-1 px
-    void labelBackground() const;         // once per frame, on the first candidate that needs it
-    mutable cv::Mat background_labels_;   // CV_32S, 0 on material
+    // Whether a bright pixel lies within `rim` (Euclidean, level-1 px) of p: looked up around
+    // the few belt pixels that ask, not by a distance transform of the whole frame per image.
+    bool nearBrightPixel(const cv::Point& p, double rim) const;
+    void labelBackground() const;        // once per frame, on the first candidate that needs it
+    mutable cv::Mat background_labels_;  // CV_32S, 0 on material
     mutable std::vector<int> enclosed_area_;  // per label: area if enclosed, else -1
 
     cv::Mat mask_;
