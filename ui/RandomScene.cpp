@@ -9,14 +9,16 @@
 
 namespace visguide::ui {
 
-void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, const Calibration& calib, int count,
-                       unsigned seed, int touching_pairs) {
+void RandomScene::fill(Scene& scene, const std::vector<std::string>& names,
+                       const Calibration& calib, int count, unsigned seed, int touching_pairs) {
     if (names.empty()) throw std::invalid_argument("random scene: no part class to draw");
     if (!calib.imageSizeKnown())
         throw std::invalid_argument("random scene: the calibration knows no image size to fill");
     std::mt19937 rng(seed);
     scene.parts.clear();
-    const Eigen::Vector2d lo = calib.pixelToBase({60, 60}), hi = calib.pixelToBase({calib.image_width - 60.0, calib.image_height - 60.0});
+    const Eigen::Vector2d lo = calib.pixelToBase({60, 60}),
+                          hi = calib.pixelToBase(
+                              {calib.image_width - 60.0, calib.image_height - 60.0});
     const double x0 = std::min(lo.x(), hi.x()), x1 = std::max(lo.x(), hi.x());
     const double y0 = std::min(lo.y(), hi.y()), y1 = std::max(lo.y(), hi.y());
     std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1), ua(-180, 180);
@@ -43,7 +45,8 @@ void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, cons
         const Eigen::Vector2d c = centreOf(probe);
         bool free = true;
         for (const auto& other : scene.parts)
-            if ((centreOf(other) - c).norm() < radius(*other.shape) + radius(*shape) + 12) free = false;
+            if ((centreOf(other) - c).norm() < radius(*other.shape) + radius(*shape) + 12)
+                free = false;
         if (!free) continue;
         scene.addPart(shape, pose);
         ++placed;
@@ -59,7 +62,8 @@ void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, cons
             p.shape = shape;
             p.pose = PlanarPose{0, 0, theta};
             const Eigen::Vector2d off = centreOf(p);  // the shape's centre at its own origin
-            const Eigen::Vector2d target = centreOf(anchor) + d * Eigen::Vector2d(std::cos(dir), std::sin(dir));
+            const Eigen::Vector2d target =
+                centreOf(anchor) + d * Eigen::Vector2d(std::cos(dir), std::sin(dir));
             p.pose.x = target.x() - off.x();
             p.pose.y = target.y() - off.y();
             return p;
@@ -71,7 +75,9 @@ void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, cons
                 bool in = false;
                 for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
                     if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
-                        q.x() < (poly[j].x() - poly[i].x()) * (q.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
+                        q.x() < (poly[j].x() - poly[i].x()) * (q.y() - poly[i].y()) /
+                                        (poly[j].y() - poly[i].y()) +
+                                    poly[i].x())
                         in = !in;
                 return in;
             };
@@ -85,8 +91,10 @@ void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, cons
                 return out;
             };
             const Polygon2d a = anchor.outlineInBase(), b = p.outlineInBase();
-            for (const auto& q : dense(b)) if (inside(a, q)) return true;
-            for (const auto& q : dense(a)) if (inside(b, q)) return true;
+            for (const auto& q : dense(b))
+                if (inside(a, q)) return true;
+            for (const auto& q : dense(a))
+                if (inside(b, q)) return true;
             return false;
         };
         double lo_d = 0, hi_d = radius(*anchor.shape) + radius(*shape) + 1;
@@ -98,7 +106,8 @@ void RandomScene::fill(Scene& scene, const std::vector<std::string>& names, cons
         const ScenePart p = at(hi_d + 0.05);  // 0.05 mm apart: touching, as the camera sees it
         bool clash = false;
         for (const auto& other : scene.parts)
-            if (other.id != anchor.id && (centreOf(other) - centreOf(p)).norm() < radius(*other.shape) + radius(*shape) + 2)
+            if (other.id != anchor.id &&
+                (centreOf(other) - centreOf(p)).norm() < radius(*other.shape) + radius(*shape) + 2)
                 clash = true;
         if (!clash) scene.addPart(shape, p.pose);
     }

@@ -190,14 +190,16 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
                const PickPlanner& planner) {
     const bool json = args.has("--json");
     int failed = 0;
+    cv::Mat roi_mask;  // made again only when the image size changes
     for (long frame = 0; source.hasNext() && (max_frames < 0 || frame < max_frames); ++frame) {
-        cv::Mat image, roi_mask;
+        cv::Mat image;
         std::string label;
         try {
             const cv::Mat raw = source.grab();
             label = source.lastLabel();
             image = calibrated(raw);  // size checked, lens undone
-            roi_mask = regionOfInterestMask(roi, image);
+            if (roi_mask.empty() || roi_mask.size() != image.size())
+                roi_mask = regionOfInterestMask(roi, image);
         } catch (const std::exception& e) {
             if (label.empty()) label = source.lastLabel();
             ++failed;

@@ -6,19 +6,13 @@
 #include <string>
 
 #include "cli/CommandLine.h"
+#include "limits/TextInput.h"
 #include "store/StoreError.h"
 
 using namespace visguide::cli;
+using visguide::oneLine;
 
 namespace {
-
-// Messages are one line on stderr, whatever a library put in them.
-std::string oneLine(std::string text) {
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!text.empty() && text.back() == ' ') text.pop_back();
-    return text;
-}
 
 void printHelp(std::ostream& os) {
     os << "usage: visguide <command> [options]\n\ncommands:\n";

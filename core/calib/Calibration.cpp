@@ -3,9 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/core.hpp>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -360,31 +358,7 @@ Calibration Calibration::fromYaml(const std::string& yaml) {
 }
 
 void Calibration::save(const std::string& path) const {
-    namespace fs = std::filesystem;
-    const std::string text = toYaml();
-    // Written beside the target and renamed over it, so a crash never leaves half a file.
-    std::random_device rd;
-    const fs::path target(path);
-    const fs::path tmp =
-        target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot write calibration file '" + path + "'");
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw std::runtime_error("cannot write calibration file '" + path + "'");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw std::runtime_error("cannot write calibration file '" + path + "': " + ec.message());
-    }
+    writeTextFileAtomically(path, toYaml(), "calibration file");
 }
 
 Calibration Calibration::load(const std::string& path) {

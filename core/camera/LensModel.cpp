@@ -4,19 +4,13 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include "limits/TextInput.h"
+
 namespace visguide {
 namespace {
-
-std::string oneLine(std::string text) {
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!text.empty() && text.back() == ' ') text.pop_back();
-    return text;
-}
 
 cv::Mat distortionMat(const std::vector<double>& d) {
     return cv::Mat(1, static_cast<int>(d.size()), CV_64F, const_cast<double*>(d.data())).clone();
@@ -181,31 +175,8 @@ LensModel LensModel::fromYaml(const std::string& yaml, const std::string& source
 }
 
 void LensModel::save(const std::string& path) const {
-    namespace fs = std::filesystem;
     validate();
-    const std::string text = toYaml();
-    std::random_device rd;
-    const fs::path target(path);
-    const fs::path tmp =
-        target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot write lens file '" + path + "'");
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw std::runtime_error("cannot write lens file '" + path + "'");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw std::runtime_error("cannot write lens file '" + path + "': " + ec.message());
-    }
+    writeTextFileAtomically(path, toYaml(), "lens file");
 }
 
 LensModel LensModel::load(const std::string& path) {

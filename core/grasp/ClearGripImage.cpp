@@ -136,9 +136,9 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad) const {
         const int u0 = std::max(0, static_cast<int>(std::ceil(lo)));
         const int u1 = std::min(width_ - 1, static_cast<int>(std::floor(hi)));
         if (u1 < u0) continue;
-        if (has_roi_ && countRow(outside_prefix_, v, u0, u1) > 0) {
+        const int outside = has_roi_ ? countRow(outside_prefix_, v, u0, u1) : 0;
+        if (outside > 0) {
             r.visible = false;
-            const int outside = countRow(outside_prefix_, v, u0, u1);
             r.pixels -= outside;  // the unseen pixels are not counted as background
         }
         r.pixels += u1 - u0 + 1;

@@ -6,7 +6,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace visguide {
@@ -124,6 +127,41 @@ void requireJsonNesting(const std::string& text, const std::string& what, int ma
 
 void requireYamlNesting(const std::string& text, const std::string& what, int max_depth) {
     requireDepth(yamlNestingDepth(text), max_depth, what);
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text,
+                             const std::string& what) {
+    namespace fs = std::filesystem;
+    const std::string failed = "cannot write " + what + " '" + path + "'";
+    std::random_device rd;
+    const fs::path target(path);
+    const fs::path tmp =
+        target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error(failed);
+        out << text;
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw std::runtime_error(failed);
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        throw std::runtime_error(failed + ": " + ec.message());
+    }
+}
+
+std::string oneLine(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
 }
 
 }  // namespace visguide

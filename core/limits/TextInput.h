@@ -1,6 +1,7 @@
 #pragma once
 // Reading a text file whole, and checking how deeply it nests, within limits/InputLimits.h:
-// the first two steps of every file reader, before a parser sees the text.
+// the first two steps of every file reader, before a parser sees the text. And the other end:
+// writing a small text file so that a crash never leaves half of it.
 #include <stdexcept>
 #include <string>
 
@@ -33,5 +34,15 @@ void requireJsonNesting(const std::string& text, const std::string& what,
                         int max_depth = limits::kMaxNestingDepth);
 void requireYamlNesting(const std::string& text, const std::string& what,
                         int max_depth = limits::kMaxNestingDepth);
+
+// Writes `text` to a temporary file beside `path` and renames it over `path`, so the old file
+// (if any) stays whole until the new one is; nothing is left behind on failure. Throws
+// std::runtime_error "cannot write <what> '<path>'[: reason]".
+void writeTextFileAtomically(const std::string& path, const std::string& text,
+                             const std::string& what);
+
+// `text` on one line: line breaks become spaces, trailing spaces go (library messages, such as
+// OpenCV's, span several lines; every VisGuide error is one).
+std::string oneLine(std::string text);
 
 }  // namespace visguide

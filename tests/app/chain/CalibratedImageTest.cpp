@@ -176,7 +176,8 @@ class CalibratedImageTest : public QObject {
         QVERIFY2(r.code == 0, qPrintable(r.errLine()));
         const nlohmann::json doc = nlohmann::json::parse(r.out.toStdString());
         QCOMPARE(int(doc["instances"].size()), 1);
-        const cv::Point2d found(doc["instances"][0]["u"].get<double>(), doc["instances"][0]["v"].get<double>());
+        const cv::Point2d found(doc["instances"][0]["u"].get<double>(),
+                                doc["instances"][0]["v"].get<double>());
         qInfo("located through the lens at (%.3f, %.3f)", found.x, found.y);
         QVERIFY2(cv::norm(found - c_ideal) < 0.1, qPrintable(QString::fromUtf8(r.out)));
     }

@@ -1,5 +1,4 @@
 #include <QtTest>
-
 #include <fstream>
 
 #include "camera/SceneFile.h"
@@ -30,7 +29,7 @@ QString loadError(const QString& path) {
 class SceneFileTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void load_readsCameraRenderAndParts() {
         QTemporaryDir dir;
         const QString path = dir.filePath("s.json");
@@ -96,10 +95,12 @@ private slots:
     void load_badInputNamesTheProblem_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("bad json") << "{\"parts\": [" << "not valid JSON";
+        QTest::newRow("bad json") << "{\"parts\": ["
+                                  << "not valid JSON";
         QTest::newRow("unknown shape") << R"({"parts": [{"shape": "GEAR"}]})"
                                        << "unknown part 'GEAR' (known: ";
-        QTest::newRow("no shape") << R"({"parts": [{"x": 1}]})" << "parts[0] has no \"shape\"";
+        QTest::newRow("no shape") << R"({"parts": [{"x": 1}]})"
+                                  << "parts[0] has no \"shape\"";
         QTest::newRow("infinite") << R"({"parts": [{"shape": "LIG", "x": 1e999}]})"
                                   << "not a finite number";
         QTest::newRow("text number") << R"({"camera": {"x": "nan"}})"
@@ -108,7 +109,8 @@ private slots:
                                      << "unknown key \"thetta\" in parts[0]";
         QTest::newRow("bad polarity") << R"({"render": {"polarity": "grey"}})"
                                       << "render.polarity \"grey\"";
-        QTest::newRow("bad gradient") << R"({"render": {"gradient": 1.5}})" << "gradient = 1.5";
+        QTest::newRow("bad gradient") << R"({"render": {"gradient": 1.5}})"
+                                      << "gradient = 1.5";
         QTest::newRow("bad size") << R"({"camera": {"width": 12.5}})"
                                   << "camera.width = 12.5 must be a whole number";
         QTest::newRow("zero scale") << R"({"camera": {"mm_per_px": 0}})"
