@@ -9,7 +9,7 @@
 # the fuzz run fails, and so does this script.
 #   VISGUIDE_SANITIZE_BUILD_DIR  build dir (default build-sanitize)
 #   VISGUIDE_FUZZ_SECONDS        seconds per fuzz target (0: no fuzzing)
-#   VISGUIDE_FUZZ_SKIP           fuzz targets not fuzzed (default: the two YAML readers; "" for none)
+#   VISGUIDE_FUZZ_SKIP           fuzz targets not fuzzed (default: none)
 #   VISGUIDE_JOBS                parallel jobs (default: all cores)
 #   VISGUIDE_SANITIZE_LABELS     ctest label regex of the tests run (default: the modules known
 #                                clean; '.' for all)
@@ -60,11 +60,7 @@ echo "sanitize: tests took $((tested - built)) s"
 if [ "$seconds" -gt 0 ]; then
   artifacts="$build/fuzz-artifacts"
   mkdir -p "$artifacts"
-  # OpenCV 4.6's YAML reader (cv::FileStorage) still loops forever on some texts the guards in
-  # limits/TextInput do not yet catch (a '%' inside a line is refused; fuzz_calibration_yaml then
-  # found another in 20 s): the two YAML targets run their seed corpora in ctest above but are not
-  # fuzzed here until the YAML files are read by a parser of our own (issue 12).
-  skip=" ${VISGUIDE_FUZZ_SKIP-fuzz_calibration_yaml fuzz_lens_yaml} "
+  skip=" ${VISGUIDE_FUZZ_SKIP:-} "
   for fuzzer in $(cd tests/fuzz/corpus && ls); do
     case "$skip" in *" $fuzzer "*) echo "sanitize: $fuzzer not fuzzed (VISGUIDE_FUZZ_SKIP)"; continue ;; esac
     scratch="$build/fuzz-corpus/$fuzzer"  # new inputs land here, never in the repository

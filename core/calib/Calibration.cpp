@@ -8,9 +8,10 @@
 #include <stdexcept>
 
 #include "calib/CalibrationFit.h"
-#include "camera/FileStorageMatrix.h"
+#include "camera/FileStorageInput.h"
 #include "limits/InputLimits.h"
 #include "limits/TextInput.h"
+#include "limits/YamlSubset.h"
 
 namespace visguide {
 namespace {
@@ -73,25 +74,7 @@ std::string readString(const cv::FileStorage& fs, const std::string& key,
 }
 
 Calibration parse(const std::string& yaml, const std::string& source) {
-    if (yaml.find_first_not_of(" \t\r\n") == std::string::npos)
-        throw std::runtime_error(source + ": is empty, not a calibration YAML");
-    // OpenCV's YAML parser recurses once per level: a deep text would overflow the stack.
-    try {
-        requireYamlNesting(yaml, source);
-        requireNoYamlDirectiveInBody(yaml, source);
-    } catch (const InputLimitError& e) {
-        throw std::runtime_error(e.what());  // load's errors are runtime_errors
-    }
-    cv::FileStorage fs;
-    try {
-        fs.open(yaml,
-                cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    } catch (const cv::Exception& e) {
-        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) +
-                                 ")");
-    }
-    if (!fs.isOpened() || !fs.root().isMap())
-        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (no top-level map)");
+    const cv::FileStorage fs = openFileStorageYaml(yaml, source, "calibration YAML");
 
     Calibration cal;
     try {
@@ -347,7 +330,11 @@ std::string Calibration::toYaml() const {
     fs << "X_base_vis" << std::vector<double>{t.x, t.y, t.z, t.yaw, t.pitch, t.roll};
     fs << "mm_per_px" << mmPerPixel();
     fs << "reflected" << (reflected() ? 1 : 0);
-    return fs.releaseAndGetString();
+    const std::string yaml = fs.releaseAndGetString();
+    // What is written must read back: a camera name OpenCV writes as broken YAML ("[a]") is
+    // refused here, not when the file is next loaded.
+    requireOpenCvYamlSubset(yaml, "calibration YAML of camera '" + camera_name + "'");
+    return yaml;
 }
 
 Calibration Calibration::fromYaml(const std::string& yaml) {

@@ -5,7 +5,7 @@
 #include <opencv2/calib3d.hpp>
 #include <stdexcept>
 
-#include "camera/FileStorageMatrix.h"
+#include "camera/FileStorageInput.h"
 #include "limits/TextInput.h"
 
 namespace visguide {
@@ -148,26 +148,7 @@ std::string LensModel::toYaml() const {
 }
 
 LensModel LensModel::fromYaml(const std::string& yaml, const std::string& source) {
-    if (yaml.find_first_not_of(" \t\r\n") == std::string::npos)
-        throw std::runtime_error(source + ": is empty, not a lens YAML");
-    // OpenCV's YAML parser recurses once per level: a deep text would overflow the stack
-    // (issue 12, as for calibration files).
-    try {
-        requireYamlNesting(yaml, source);
-        requireNoYamlDirectiveInBody(yaml, source);
-    } catch (const InputLimitError& e) {
-        throw std::runtime_error(e.what());
-    }
-    cv::FileStorage fs;
-    try {
-        fs.open(yaml,
-                cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    } catch (const cv::Exception& e) {
-        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) +
-                                 ")");
-    }
-    if (!fs.isOpened() || !fs.root().isMap())
-        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (no top-level map)");
+    const cv::FileStorage fs = openFileStorageYaml(yaml, source, "lens YAML");
     return read(fs.root(), source);
 }
 

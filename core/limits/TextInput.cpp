@@ -60,57 +60,6 @@ int jsonNestingDepth(const std::string& text) {
     return deepest;
 }
 
-int yamlNestingDepth(const std::string& text) {
-    // Block nesting: the indentation columns of the open levels (a deeper level is indented
-    // further than its parent, and every leading "- " opens a sequence one column further);
-    // flow nesting: brackets outside quotes and comments.
-    std::vector<std::size_t> open_columns;
-    int flow = 0, deepest = 0;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const std::size_t line_start = i;
-        while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-        const bool blank = i >= text.size() || text[i] == '\n' || text[i] == '\r' || text[i] == '#';
-        if (flow == 0 && !blank) {
-            auto open = [&](std::size_t column) {
-                while (!open_columns.empty() && open_columns.back() > column)
-                    open_columns.pop_back();
-                if (open_columns.empty() || open_columns.back() < column)
-                    open_columns.push_back(column);
-            };
-            open(i - line_start);
-            while (i + 1 < text.size() && text[i] == '-' &&
-                   (text[i + 1] == ' ' || text[i + 1] == '\t')) {
-                i += 2;
-                while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-                open_columns.push_back(i - line_start);
-            }
-        }
-        deepest = std::max(deepest, flow + static_cast<int>(open_columns.size()));
-        char quote = 0;
-        for (; i < text.size() && text[i] != '\n'; ++i) {
-            const char c = text[i];
-            if (quote) {
-                if (quote == '"' && c == '\\')
-                    ++i;
-                else if (c == quote)
-                    quote = 0;
-            } else if (c == '"' || c == '\'') {
-                quote = c;
-            } else if (c == '#') {
-                while (i < text.size() && text[i] != '\n') ++i;
-                break;
-            } else if (c == '[' || c == '{') {
-                deepest = std::max(deepest, ++flow + static_cast<int>(open_columns.size()));
-            } else if ((c == ']' || c == '}') && flow > 0) {
-                --flow;
-            }
-        }
-        ++i;  // the newline
-    }
-    return deepest;
-}
-
 namespace {
 
 void requireDepth(int depth, int max_depth, const std::string& what) {
@@ -123,24 +72,6 @@ void requireDepth(int depth, int max_depth, const std::string& what) {
 
 void requireJsonNesting(const std::string& text, const std::string& what, int max_depth) {
     requireDepth(jsonNestingDepth(text), max_depth, what);
-}
-
-void requireYamlNesting(const std::string& text, const std::string& what, int max_depth) {
-    requireDepth(yamlNestingDepth(text), max_depth, what);
-}
-
-void requireNoYamlDirectiveInBody(const std::string& text, const std::string& what) {
-    std::size_t line_start = text.find('\n');
-    for (int line = 2; line_start != std::string::npos; ++line) {
-        const std::size_t begin = line_start + 1;
-        const std::size_t end = std::min(text.find('\n', begin), text.size());
-        const std::size_t hash = text.find('#', begin);
-        const std::size_t body_end = hash < end ? hash : end;
-        if (text.find('%', begin) < body_end)
-            throw InputLimitError(what + ": line " + std::to_string(line) +
-                                  " holds '%' outside the %YAML header and comments");
-        line_start = end < text.size() ? end : std::string::npos;
-    }
 }
 
 void writeTextFileAtomically(const std::string& path, const std::string& text,

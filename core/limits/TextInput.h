@@ -1,7 +1,7 @@
 #pragma once
-// Reading a text file whole, and checking how deeply it nests, within limits/InputLimits.h:
-// the first two steps of every file reader, before a parser sees the text. And the other end:
-// writing a small text file so that a crash never leaves half of it.
+// Reading a text file whole, and checking how deeply its JSON nests (YAML: limits/YamlSubset.h),
+// within limits/InputLimits.h: the first two steps of every file reader, before a parser sees the
+// text. And the other end: writing a small text file so that a crash never leaves half of it.
 #include <stdexcept>
 #include <string>
 
@@ -24,21 +24,9 @@ std::string readTextFileBounded(const std::string& path, const std::string& what
 // The deepest nesting of JSON arrays and objects in `text` (brackets inside strings do not
 // count); a scan of the raw text, so it is safe on any input.
 int jsonNestingDepth(const std::string& text);
-// An upper bound on the nesting of YAML maps and sequences in `text`: flow brackets ([ and {)
-// outside quotes and comments, plus the block nesting a line's indentation and leading "- "
-// items can open.
-int yamlNestingDepth(const std::string& text);
-
 // Throw InputLimitError "<what>: nests N levels deep, more than the limit of 64" when over.
 void requireJsonNesting(const std::string& text, const std::string& what,
                         int max_depth = limits::kMaxNestingDepth);
-void requireYamlNesting(const std::string& text, const std::string& what,
-                        int max_depth = limits::kMaxNestingDepth);
-// Throw InputLimitError "<what>: line N holds '%' ..." when a '%' stands anywhere but on the
-// first line (the "%YAML:1.0" header) or in a comment: OpenCV 4.6's YAML reader loops forever on
-// some texts with a directive inside a line (found by fuzz_calibration_yaml), and no file
-// VisGuide reads or writes has one.
-void requireNoYamlDirectiveInBody(const std::string& text, const std::string& what);
 
 // Writes `text` to a temporary file beside `path` and renames it over `path`, so the old file
 // (if any) stays whole until the new one is; nothing is left behind on failure. Throws

@@ -357,9 +357,11 @@ class CalibrationTest : public QObject {
         QTest::newRow("empty file") << " \n"
                                     << "is empty";
         QTest::newRow("not YAML") << "{{{ this is : not [ yaml"
-                                  << "is not OpenCV FileStorage YAML";
+                                  << "line 1: '{{{ this is : not [ yaml' is not 'key: value'";
         QTest::newRow("YAML scalar") << "%YAML:1.0\n---\n42\n"
-                                     << "is not OpenCV FileStorage YAML";
+                                     << "line 3: '42' is not 'key: value'";
+        QTest::newRow("YAML sequence") << "%YAML:1.0\n---\n- 42\n"
+                                       << "is not OpenCV FileStorage YAML (no top-level map)";
         QTest::newRow("missing H_base_px")
             << q(replaceLine(good, "H_base_px", "H_other: !!opencv-matrix"))
             << "missing key 'H_base_px'";
@@ -391,10 +393,10 @@ class CalibrationTest : public QObject {
             << q(replaceLine(good, "image_width", "image_width: 1000000")) << "at most 100000";
         QTest::newRow("flow nesting bomb")
             << "%YAML:1.0\n---\na: " + QString(100000, '[') + QString(100000, ']') + "\n"
-            << "nests 100001 levels deep";
+            << "line 3: a flow sequence holds a nested '['";
         QTest::newRow("dash nesting bomb")
-            << "%YAML:1.0\n---\na:\n" + QString("- ").repeated(20000) + "1\n"
-            << "levels deep, more than the limit of 64";
+            << "%YAML:1.0\n---\na:\n  " + QString("- ").repeated(20000) + "1\n"
+            << "line 4: '" + QString("- ").repeated(20) + "...' is not a number";
         // Issue 12, found by fuzz_calibration_yaml: OpenCV allocates rows x cols before it
         // reads the data, so a huge "rows" asked for 48 GB (ASan: out of memory).
         QTest::newRow("matrix rows huge")
@@ -402,12 +404,25 @@ class CalibrationTest : public QObject {
             << "key 'H_base_px' must have rows and cols with at most 9 elements";
         QTest::newRow("matrix rows not a number")
             << q(std::regex_replace(good, std::regex("rows: 3"), "rows: \xc5\xc5\xc5 3"))
+            << "holds a non-ASCII byte outside a quoted string";
+        QTest::newRow("matrix rows not a whole number")
+            << q(std::regex_replace(good, std::regex("rows: 3"), "rows: 2.5"))
             << "key 'H_base_px' must have rows and cols";
         // Found by fuzz_calibration_yaml: OpenCV 4.6's YAML reader loops forever on a '%'
         // directive inside a line.
         QTest::newRow("directive inside a line")
             << "%YAML:1.0\n camera%r%YAML:1.0\n:---\n# VisGuide camera-roo"
-            << "line 2 holds '%' outside the %YAML header and comments";
+            << "line 2: holds '%' outside the %YAML header and comments";
+        // Found by fuzz_calibration_yaml: it loops forever on an indented top-level key
+        // followed by a bare "00e-"; refused by the subset check (limits/YamlSubset.h).
+        QTest::newRow("indented top level, then a bare number")
+            << "%YAML:1.0\n s:8\n00e-\n "
+            << "line 2: indented deeper than its level";
+        QTest::newRow("nesting over the limit") << [] {
+            QString deep = "%YAML:1.0\n";
+            for (int i = 0; i < 70; ++i) deep += QString(2 * i, ' ') + "k:\n";
+            return deep + QString(140, ' ') + "v: 1\n";
+        }() << "nests 65 levels deep, more than the limit of 64";
         QTest::newRow("matrix data short")
             << q(std::regex_replace(good, std::regex("rows: 3"), "rows: 2"))
             << "key 'H_base_px' holds 9 numbers, not rows x cols = 6";

@@ -9,3 +9,5 @@ visguide_add_test(VideoCaptureSourceTest SOURCES VideoCaptureSourceTest.cpp LIBS
 visguide_add_test(RegionOfInterestTest SOURCES RegionOfInterestTest.cpp LIBS visguide::camera LABELS camera)
 visguide_add_test(LensModelTest SOURCES LensModelTest.cpp LIBS visguide::camera LABELS camera)
 visguide_add_test(LensUndistorterTest SOURCES LensUndistorterTest.cpp LIBS visguide::camera LABELS camera)
+visguide_add_test(FileStorageInputTest SOURCES FileStorageInputTest.cpp LIBS visguide::camera LABELS camera)
+target_compile_definitions(FileStorageInputTest PRIVATE VISGUIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

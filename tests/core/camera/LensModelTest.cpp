@@ -159,7 +159,9 @@ class LensModelTest : public QObject {
         QTest::newRow("empty") << ""
                                << "is empty";
         QTest::newRow("not YAML") << "{{{ [ nope"
-                                  << "is not OpenCV FileStorage YAML";
+                                  << "line 1: '{{{ [ nope' is not 'key: value'";
+        QTest::newRow("no top-level map") << "%YAML:1.0\n- 1\n"
+                                          << "is not OpenCV FileStorage YAML (no top-level map)";
         QTest::newRow("no camera matrix") << QString(good).replace("camera_matrix", "camera_mat")
                                           << "missing key 'camera_matrix'";
         QTest::newRow("no distortion") << QString(good).replace("distortion_coefficients", "dist")
@@ -172,14 +174,18 @@ class LensModelTest : public QObject {
         // file did not), so a deeply nested one overflowed the stack.
         QTest::newRow("flow nesting bomb")
             << "%YAML:1.0\n---\na: " + QString(100000, '[') + QString(100000, ']') + "\n"
-            << "nests 100001 levels deep";
+            << "line 3: a flow sequence holds a nested '['";
         // Issue 12: OpenCV allocates rows x cols before it reads the data.
         QTest::newRow("matrix rows huge")
             << QString(good).replace(QRegularExpression("rows: 3\\b"), "rows: 4000000000")
             << "key 'camera_matrix' must have rows and cols with at most 14 elements";
         QTest::newRow("dash nesting bomb")
-            << "%YAML:1.0\n---\na:\n" + QString("- ").repeated(20000) + "1\n"
-            << "levels deep, more than the limit of 64";
+            << "%YAML:1.0\n---\na:\n  " + QString("- ").repeated(20000) + "1\n"
+            << "line 4: '" + QString("- ").repeated(20) + "...' is not a number";
+        // Found by fuzz_calibration_yaml (the same reader): OpenCV 4.6 loops forever on it.
+        QTest::newRow("indented top level, then a bare number")
+            << "%YAML:1.0\n s:8\n00e-\n "
+            << "line 2: indented deeper than its level";
     }
     // Issue 12: the lens file was read without a bound (calibrate --lens /dev/zero never ended).
     void endlessFile_isRefusedAfterTheLimit() {

@@ -34,28 +34,6 @@ class TextInputTest : public QObject {
         QCOMPARE(visguide::jsonNestingDepth(text.toStdString()), depth);
     }
 
-    void yamlNestingDepth_data() {
-        QTest::addColumn<QString>("text");
-        QTest::addColumn<int>("depth");
-        QTest::newRow("calibration file")
-            << "%YAML:1.0\n---\ncamera_name: cam1\nH_base_px: !!opencv-matrix\n   rows: 3\n"
-               "   dt: d\n   data: [ 1., 2., 3.,\n       4. ]\nresiduals_mm: [ 1., 2. ]\n"
-            << 3;
-        QTest::newRow("siblings share a level") << "a:\n  b: 1\n  c: 2\nd: 3\n" << 2;
-        QTest::newRow("sequence items") << "a:\n  - 1\n  - 2\n" << 3;
-        QTest::newRow("comment and quotes do not count") << "a: '[[[[' # [[[[[\nb: \"{{{{\"\n" << 1;
-        QTest::newRow("flow brackets") << "a: [[[[1]]]]\n" << 5;
-        QTest::newRow("leading dashes nest") << "a:\n" + QString("- ").repeated(100) + "1\n" << 101;
-        QString block;
-        for (int i = 0; i < 200; ++i) block += QString(i, ' ') + "k:\n";
-        QTest::newRow("indentation nests") << block << 200;
-    }
-    void yamlNestingDepth() {
-        QFETCH(QString, text);
-        QFETCH(int, depth);
-        QCOMPARE(visguide::yamlNestingDepth(text.toStdString()), depth);
-    }
-
     void requireNesting_overTheLimit_namesTheFileAndTheDepth() {
         const std::string deep(100000, '[');
         try {
@@ -67,8 +45,6 @@ class TextInputTest : public QObject {
                 QString("scene 'x.json': nests 100000 levels deep, more than the limit of 64"));
         }
         requireJsonNesting(std::string(64, '['), "ok");  // at the limit: accepted
-        QVERIFY_EXCEPTION_THROWN(requireYamlNesting("a: " + std::string(65, '['), "y"),
-                                 InputLimitError);
     }
 
     void readTextFileBounded_readsWholeFilesAndRefusesLongerOnes() {

@@ -1,9 +1,10 @@
-#include "camera/FileStorageMatrix.h"
+#include "camera/FileStorageInput.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "limits/TextInput.h"
+#include "limits/YamlSubset.h"
 
 namespace visguide {
 namespace {
@@ -17,6 +18,28 @@ int dimension(const cv::FileNode& node, int max) {
 }
 
 }  // namespace
+
+cv::FileStorage openFileStorageYaml(const std::string& yaml, const std::string& source,
+                                    const std::string& kind) {
+    if (yaml.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw std::runtime_error(source + ": is empty, not a " + kind);
+    try {
+        requireOpenCvYamlSubset(yaml, source);
+    } catch (const InputLimitError& e) {
+        throw std::runtime_error(e.what());  // the readers' errors are runtime_errors
+    }
+    cv::FileStorage fs;
+    try {
+        fs.open(yaml,
+                cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    } catch (const cv::Exception& e) {
+        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (" + oneLine(e.err) +
+                                 ")");
+    }
+    if (!fs.isOpened() || !fs.root().isMap())
+        throw std::runtime_error(source + ": is not OpenCV FileStorage YAML (no top-level map)");
+    return fs;
+}
 
 cv::Mat readFileStorageMatrix(const cv::FileNode& node, const std::string& what, int max_elements) {
     if (node.empty() || node.isNone()) throw std::runtime_error(what + " is missing");
