@@ -1,6 +1,7 @@
 // `visguide train --db DB --name NAME --image IMG --calib CAL.yml`: trains the recognition
 // model of a part class from an image holding one part and stores it in the model database
-// (the class's grips, if any, are kept).
+// (the class's grips, if any, are kept). It looks inside the calibration's region of interest
+// (`--roi` here is the rectangle that picks the part, as in the Studio's "Train from box").
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -38,6 +39,9 @@ int runTrain(const CommandLine& args) {
     const cv::Mat raw = readGreyImage(args.value("--image"));
     const Calibration calib = readCalibration(args.value("--calib"));
     const cv::Mat image = calibratedImage(raw, calib);  // size checked, lens undone
+    // The calibration's region of interest is the belt or table: the belt model is fitted
+    // inside it and a part reaching out of it is never taken (a light table's dark frame).
+    selection.roi = regionOfInterestMask(calib.roi, image);
     ShapeModel model;
     try {
         model = ShapeModel::train(name, image, Segmenter(), selection);

@@ -181,6 +181,43 @@ class CalibratedImageTest : public QObject {
         qInfo("located through the lens at (%.3f, %.3f)", found.x, found.y);
         QVERIFY2(cv::norm(found - c_ideal) < 0.1, qPrintable(QString::fromUtf8(r.out)));
     }
+
+    // Issue 10: a backlit photograph of identical flat parts on a light table, with the
+    // table's dark frame and the room in view (opencv-doc's pca_test1.jpg). `train` fitted the
+    // belt model to the whole image, where the dark surroundings outweigh the table, and found
+    // no part under the operator's pixel. With the table as the calibration's region of
+    // interest, training and locating look inside it only.
+    void lightTable_trainsAndLocatesInsideTheCalibrationRoi() {
+        const QString photo = "/usr/share/doc/opencv-doc/examples/data/pca_test1.jpg";
+        if (!QFile::exists(photo)) QSKIP("opencv-doc is not installed");
+        const QString pairs = p("table_pairs.csv");
+        QFile f(pairs);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("u,v,x,y\n0,0,0,0\n800,0,400,0\n0,600,0,-300\n800,600,400,-300\n");
+        f.close();
+        const QString cal = p("table.yml"), db = p("table.db");
+        CliRun r;
+        QStringList a{"calibrate",    "--pairs", pairs,   "--out",        cal,
+                      "--image-size", "800,600", "--roi", "112,6,546,546"};
+        VG_OK(r, a);
+        a = QStringList{"train", "--db",    db,  "--name", "BLADE",  "--image",
+                        photo,   "--calib", cal, "--at",   "430,240"};
+        VG_OK(r, a);
+        const cv::Point2d c = trainedCentre(r);
+        QVERIFY2(cv::norm(c - cv::Point2d(433.9, 239.6)) < 1.0,
+                 qPrintable(QString::fromUtf8(r.out)));
+        a = QStringList{"locate", "--json", "--db", db, "--calib", cal, "--image", photo};
+        VG_OK(r, a);
+        const nlohmann::json doc = nlohmann::json::parse(r.out.toStdString());
+        // Six blades lie on the table; the one standing upright scores 0.66 against the 0.65
+        // threshold (the backlight is brighter at the top: blades there look thinner).
+        QVERIFY2(doc["instances"].size() >= 5, r.out.constData());
+        bool trained_found = false;
+        for (const nlohmann::json& i : doc["instances"])
+            trained_found |=
+                std::hypot(i["u"].get<double>() - c.x, i["v"].get<double>() - c.y) < 0.5;
+        QVERIFY(trained_found);
+    }
 };
 
 QTEST_GUILESS_MAIN(CalibratedImageTest)
