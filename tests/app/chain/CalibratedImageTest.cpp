@@ -209,9 +209,8 @@ class CalibratedImageTest : public QObject {
         a = QStringList{"locate", "--json", "--db", db, "--calib", cal, "--image", photo};
         VG_OK(r, a);
         const nlohmann::json doc = nlohmann::json::parse(r.out.toStdString());
-        // Six blades lie on the table; the one standing upright scores 0.66 against the 0.65
-        // threshold (the backlight is brighter at the top: blades there look thinner).
-        QVERIFY2(doc["instances"].size() >= 5, r.out.constData());
+        // Six blades lie on the table (RealPhotoTest checks where).
+        QVERIFY2(doc["instances"].size() == 6, r.out.constData());
         bool trained_found = false;
         for (const nlohmann::json& i : doc["instances"])
             trained_found |=

@@ -156,6 +156,54 @@ class RealPhotoTest : public QObject {
         QVERIFY(worst < 3.0);
     }
 
+    // A backlit photograph of six identical dark blades on a light table (opencv-doc's
+    // pca_test1.jpg), the table's dark frame and the room in view: the table is the region of
+    // interest. Trained on one blade, every blade is found where the blob analysis of
+    // photos/light_table.json puts it. The backlight is brighter at the top, where the blades
+    // look thinner (their areas differ by 16%, their lengths by 5%): the outline offset of the
+    // refinement takes it up (the upright blade scored 0.66 against 0.65 without it, 0.72 with).
+    void find_lightTable_everyBladeInsideTheRoi() {
+        std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/light_table.json");
+        QVERIFY(f.good());
+        const nlohmann::json truth = nlohmann::json::parse(f);
+        const cv::Mat image = readGrey(truth["image"].get<std::string>());
+        if (image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
+        const auto& r = truth["roi"];
+        cv::Mat roi = cv::Mat::zeros(image.size(), CV_8U);
+        roi(cv::Rect(r[0], r[1], r[2], r[3])) = 255;
+        TrainingSelection selection = at(430, 240);
+        selection.roi = roi;
+        ObjectFinder finder;
+        finder.addModel(ShapeModel::train("BLADE", image, Segmenter(), selection));
+        const FindResult found = finder.find(image, roi);
+        double worst_px = 0, worst_deg = 0, lowest = 1;
+        int matched = 0;
+        for (const auto& p : truth["parts"]) {
+            for (const Instance& in : found.instances) {
+                const double d =
+                    std::hypot(in.u - p["u"].get<double>(), in.v - p["v"].get<double>());
+                if (d > 6) continue;
+                ++matched;
+                worst_px = std::max(worst_px, d);
+                const double turn =
+                    std::remainder(in.angle_deg - p["angle_deg"].get<double>(), 180.0);
+                worst_deg = std::max(worst_deg, std::abs(turn));
+                lowest = std::min(lowest, in.score);
+            }
+        }
+        qInfo(
+            "light table: %d of %zu blades found, %zu reports, worst %.2f px and %.2f deg off the "
+            "blob analysis, lowest score %.3f",
+            matched, truth["parts"].size(), found.instances.size(), worst_px, worst_deg, lowest);
+        QCOMPARE(matched, int(truth["parts"].size()));
+        QCOMPARE(found.instances.size(), truth["parts"].size());
+        // The centroid of a blob and the trained blade's frame origin differ along the blade
+        // where perspective stretches one end (measured up to 2.0 px).
+        QVERIFY(worst_px < 2.5);
+        QVERIFY(worst_deg < 0.5);
+        QVERIFY2(lowest >= 0.70, "a blade found only just above the threshold");  // 0.661 without
+    }
+
     // Real cut-outs (the dark jar lid and the coin of opencv-doc's stuff.jpg, photographed on a
     // wooden desk) laid at known poses, sizes (+-8%) and turns on the desk's own wood, then
     // JPEG-compressed: every one found, within 0.5 px of where it was laid.
