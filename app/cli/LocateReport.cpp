@@ -115,6 +115,8 @@ nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv
     doc["height"] = image.rows;
     doc["time_ms"] = rounded(plan.total_ms, 2);
     doc["belt_clipped_fraction"] = rounded(plan.segmentation.belt_clipped_fraction, 4);
+    // The segmenter doubted its belt model (the image is probably mostly part): no grip is clear.
+    doc["belt_doubtful"] = plan.segmentation.belt_doubtful;
     doc["instances"] = nlohmann::json::array();
     for (const InstancePlan& ip : plan.instances) doc["instances"].push_back(instanceJson(ip));
     return doc;

@@ -40,7 +40,7 @@ std::unique_ptr<ImageSource> openImageSource(const std::string& kind, const std:
                                              const std::string& option);
 
 // The report of one image: {"image", "width", "height", "time_ms", "belt_clipped_fraction",
-// "instances": [...]}.
+// "belt_doubtful", "instances": [...]}.
 nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv::Mat& image);
 // More of the belt clipped than this, and the exposure is wrong for the glare rule
 // (core/vision/CandidateArbiter): a command warns.

@@ -1,7 +1,11 @@
-// `visguide run`: the conveyor cell of issue 6 in simulation, with its counters.
+// `visguide run`: the conveyor cell of issue 6 in simulation, with its counters. With --server
+// HOST:PORT every frame is located by `visguide serve` (ServerCellVision) instead of in this
+// process; --export-cell DIR writes the classes and calibration to serve for that.
 #include <unistd.h>
 
+#include <QCoreApplication>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +13,7 @@
 #include "cell/PickingCell.h"
 #include "cell/SampleCell.h"
 #include "cli/CommandLine.h"
+#include "cli/ServerCellVision.h"
 #include "store/ModelDatabase.h"
 
 namespace visguide::cli {
@@ -70,9 +75,51 @@ nlohmann::json toJson(const RunReport& r) {
     };
 }
 
+// --export-cell DIR: what `serve` needs to locate as this run does, DIR/models.db (the run's
+// classes and grips) and DIR/cal.yml (to.cam as the run's controller believes it, --calib-error
+// included). Neither file may exist yet; on a failure neither is left behind.
+int exportCell(const std::string& dir, const SampleCell& cell, const PickingCellConfig& cfg) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw UsageError("--export-cell " + dir + " is not a folder");
+    const std::string db_path = (fs::path(dir) / "models.db").string();
+    const std::string cal_path = (fs::path(dir) / "cal.yml").string();
+    for (const std::string& p : {db_path, cal_path})
+        if (fs::exists(p, ec)) throw UsageError("--export-cell: " + p + " exists: not overwritten");
+    try {
+        {
+            ModelDatabase db = ModelDatabase::open(db_path, OpenMode::CreateIfMissing);
+            for (const TaughtClass& tc : cell.classes) {
+                PartClassRecord rec;
+                rec.name = tc.name;
+                rec.model_json = tc.model.toJson();
+                rec.grips = tc.grips;
+                rec.notes = "exported by visguide run --export-cell: " + cell.provenance;
+                db.saveClass(rec);
+            }
+        }
+        SampleCell::shiftedCalibration(cell.calib, cfg.calib_error_mm).save(cal_path);
+    } catch (const std::exception& e) {
+        fs::remove(db_path, ec);
+        fs::remove(db_path + "-journal", ec);
+        fs::remove(cal_path, ec);
+        throw UsageError(std::string("--export-cell: ") + e.what());
+    }
+    std::cout << "wrote " << db_path << " (" << cell.classes.size() << " classes) and " << cal_path
+              << "\nserve them with: visguide serve --db " << db_path << " --calib " << cal_path
+              << "\n";
+    return 0;
+}
+
 int runRun(const CommandLine& args) {
     args.allowOnly({"--parts", "--seed", "--belt-speed", "--touching", "--no-clear-grip", "--servo",
-                    "--calib-error", "--json", "--rate", "--db"});
+                    "--calib-error", "--json", "--rate", "--db", "--server", "--server-token",
+                    "--export-cell"});
+    if (args.has("--server-token") && !args.has("--server"))
+        throw UsageError("--server-token is for --server HOST:PORT");
+    if (args.has("--export-cell") && args.has("--server"))
+        throw UsageError(
+            "--export-cell writes the cell's files and runs nothing: not with --server");
     PickingCellConfig cfg;
     cfg.parts = integerFlag(args, "--parts", 100, 1, 1000000);
     cfg.seed = static_cast<unsigned>(integerFlag(args, "--seed", 1, 0, 4294967295.0));
@@ -111,8 +158,20 @@ int runRun(const CommandLine& args) {
     } else {
         cell = SampleCell::build({"COIN", "TE", "LIG"});
     }
+    if (args.has("--export-cell")) return exportCell(args.value("--export-cell"), cell, cfg);
     PickingCell picking(cell, cfg);
-    const RunReport r = picking.run();
+    RunReport r;
+    if (args.has("--server")) {
+        // The client's socket wants a Qt application object (no event loop is run: it blocks).
+        static int qt_argc = 1;
+        static char qt_name[] = "visguide";
+        static char* qt_argv[] = {qt_name, nullptr};
+        QCoreApplication app(qt_argc, qt_argv);
+        ServerCellVision vision(args.value("--server"), args.valueOr("--server-token", ""));
+        r = picking.run(vision);
+    } else {
+        r = picking.run();
+    }
     if (json) {
         std::cout << toJson(r).dump(2) << "\n";
         return 0;
@@ -145,8 +204,9 @@ int runRun(const CommandLine& args) {
 const RegisterCommand reg{
     {"run",
      "run [--parts N] [--seed S] [--belt-speed MM_S] [--touching SHARE] [--no-clear-grip] "
-     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--json]   simulate the "
-     "conveyor cell",
+     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--server HOST:PORT "
+     "[--server-token T]] [--export-cell DIR] [--json]   simulate the conveyor cell (vision in "
+     "this process, or through `visguide serve` with --server)",
      {"--no-clear-grip", "--json"},
      runRun}};
 

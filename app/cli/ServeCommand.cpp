@@ -13,6 +13,7 @@
 //                                      clear pick and was not given yet: "pick" (the chosen
 //                                      grip's tool location), "grip", "index" and "instance";
 //                                      with "grab": true a new image is grabbed first
+//   {"cmd": "reference", "image": FILE} the empty belt: the segmenter's reference from now on
 //   {"cmd": "reload"}                  the model database read again (the old classes stay in
 //                                      use when the new ones cannot be installed)
 //   {"cmd": "status"}
@@ -94,14 +95,15 @@ class VisionService : public server::RequestHandler {
         const std::string cmd = request["cmd"];
         if (cmd == "locate") {
             const std::string path = stringField(request, "image");
-            return locate(readGreyImage(path), path);
+            return locate(readGreyImage(path), path, reachCheck(request));
         }
-        if (cmd == "grab") return grab();
+        if (cmd == "grab") return grab(reachCheck(request));
+        if (cmd == "reference") return reference(request);
         if (cmd == "next_pick") return nextPick(boolField(request, "grab"));
         if (cmd == "reload") return reload();
         if (cmd == "status") return status();
         throw UsageError("unknown cmd '" + cmd +
-                         "' (locate, grab, next_pick, reload, status, auth, mode)");
+                         "' (locate, grab, next_pick, reference, reload, status, auth, mode)");
     }
 
   private:
@@ -113,25 +115,58 @@ class VisionService : public server::RequestHandler {
         std::vector<bool> given;
     };
 
-    json locate(const cv::Mat& raw, const std::string& label) {
+    // "reach": false: the client judges reach itself, later (a part on a moving belt, as `run
+    // --server` does at the interception point); every grip then counts as reachable here.
+    static ReachCheck reachCheck(const json& request) {
+        const auto it = request.find("reach");
+        if (it == request.end()) return ReachCheck::AtImage;
+        if (!it->is_boolean()) throw UsageError("\"reach\" must be true or false");
+        return it->get<bool>() ? ReachCheck::AtImage : ReachCheck::ByCaller;
+    }
+
+    // {"cmd": "reference", "image": FILE}: the empty belt, the segmenter's reference for every
+    // image located from now on; without "image" the reference is dropped.
+    json reference(const json& request) {
+        if (!request.contains("image")) {
+            planner_->setBeltReference(cv::Mat());
+            reference_.clear();
+            reference_image_.release();
+            return {{"reference", nullptr}};
+        }
+        const std::string path = stringField(request, "image");
+        const cv::Mat image = calibrated_(readGreyImage(path));  // size checked, lens undone
+        planner_->setBeltReference(image);
+        reference_ = path;
+        reference_image_ = image;
+        return {{"reference", path}, {"width", image.cols}, {"height", image.rows}};
+    }
+
+    json locate(const cv::Mat& raw, const std::string& label,
+                ReachCheck reach = ReachCheck::AtImage) {
         const cv::Mat image = calibrated_(raw);  // size checked, lens undone
+        if (!reference_image_.empty() && reference_image_.size() != image.size())
+            throw UsageError(label + ": the image is " + std::to_string(image.cols) + "x" +
+                             std::to_string(image.rows) + ", the belt reference " + reference_ +
+                             " is " + std::to_string(reference_image_.cols) + "x" +
+                             std::to_string(reference_image_.rows));
         if (roi_mask_.empty() || roi_mask_.size() != image.size())
             roi_mask_ = regionOfInterestMask(roi_, image);
         PickPlan plan;
         try {
-            plan = planner_->plan(image, roi_mask_);
+            plan = planner_->plan(image, roi_mask_, reach);
         } catch (const std::invalid_argument& e) {  // a region too small to fit the belt in
             throw UsageError(label + ": " + e.what());
         }
         json doc = planJson(plan, label, image);
         doc["frame"] = frames_;
+        if (reach == ReachCheck::ByCaller) doc["reach_checked"] = false;
         last_ = LastImage{label, frames_, doc["instances"],
                           std::vector<bool>(doc["instances"].size(), false)};
         ++frames_;
         return doc;
     }
 
-    json grab() {
+    json grab(ReachCheck reach = ReachCheck::AtImage) {
         if (!source_option_)
             throw UsageError(
                 "no image source: start serve with --source camera:N, video:FILE or "
@@ -148,7 +183,7 @@ class VisionService : public server::RequestHandler {
         } catch (const ImageReadError& e) {  // a folder's bad file; the next grab moves on
             throw UsageError(e.what());
         }
-        return locate(raw, source_->lastLabel());
+        return locate(raw, source_->lastLabel(), reach);
     }
 
     json nextPick(bool grab_first) {
@@ -176,6 +211,7 @@ class VisionService : public server::RequestHandler {
     json reload() {
         std::vector<std::string> names;
         std::unique_ptr<PickPlanner> planner = makePlanner(options_, calib_, &names);
+        if (!reference_image_.empty()) planner->setBeltReference(reference_image_);
         planner_ = std::move(planner);  // only once the new classes are installed
         class_names_ = std::move(names);
         last_.reset();  // its picks came from the old classes
@@ -191,6 +227,7 @@ class VisionService : public server::RequestHandler {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
         return {{"db", options_.db_path},
                 {"calib", calib_path_},
+                {"reference", reference_.empty() ? json(nullptr) : json(reference_)},
                 {"classes", class_names_},
                 {"source", source_option_ ? json(source_option_->kind + ":" + source_option_->value)
                                           : json(nullptr)},
@@ -209,7 +246,9 @@ class VisionService : public server::RequestHandler {
     std::unique_ptr<ImageSource> source_;
     std::unique_ptr<PickPlanner> planner_;
     std::vector<std::string> class_names_;
-    cv::Mat roi_mask_;  // made again only when the image size changes
+    cv::Mat roi_mask_;         // made again only when the image size changes
+    std::string reference_;    // the belt reference's file, empty when none
+    cv::Mat reference_image_;  // kept for reload (a new planner gets it too)
     std::optional<LastImage> last_;
     long frames_ = 0;
     std::chrono::steady_clock::time_point started_;

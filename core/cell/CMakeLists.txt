@@ -5,6 +5,7 @@ visguide_add_core_module(cell
     Conveyor.cpp
     FingerCollisionCheck.cpp
     InterceptionPlanner.cpp
+    LocalCellVision.cpp
     LookAndMoveServo.cpp
     PartArrivalGenerator.cpp
     PartTracker.cpp

@@ -8,22 +8,18 @@
 #include <stdexcept>
 
 #include "camera/SceneRenderer.h"
-#include "cell/ClearGripWindow.h"
 #include "cell/Conveyor.h"
 #include "cell/FingerCollisionCheck.h"
+#include "cell/LocalCellVision.h"
 #include "cell/PartArrivalGenerator.h"
 #include "cell/PartTracker.h"
 #include "cell/PolygonGeometry.h"
 #include "grasp/GraspFrames.h"
-#include "grasp/GripChoice.h"
 #include "grasp/SymmetricTurns.h"
 #include "robot/JointMotion.h"
 #include "robot/ReachError.h"
 #include "robot/ScaraKinematics.h"
 #include "robot/StraightMotion.h"
-#include "vision/FindResult.h"
-#include "vision/ObjectFinder.h"
-#include "vision/Segmenter.h"
 
 namespace visguide {
 
@@ -89,6 +85,11 @@ PickingCell::PickingCell(const SampleCell& cell, PickingCellConfig config)
 }
 
 RunReport PickingCell::run() {
+    LocalCellVision vision;
+    return run(vision);
+}
+
+RunReport PickingCell::run(CellVision& vision) {
     const auto wall0 = std::chrono::steady_clock::now();
     const std::clock_t cpu0 = std::clock();
     const PickingCellConfig& cfg = config_;
@@ -121,28 +122,18 @@ RunReport PickingCell::run() {
             .head<2>();
     PartTracker tracker(belt_dir_vis, 6.0);
     std::map<int, TrackInfo> info;
-    ObjectFinder finder;
     std::map<std::string, const TaughtClass*> taught;
-    for (const auto& [name, w] : cfg.class_mix) {
-        taught[name] = &cell_.taught(name);
-        finder.addModel(taught[name]->model);
-    }
+    for (const auto& [name, w] : cfg.class_mix) taught[name] = &cell_.taught(name);
     SceneRenderer renderer(cell_.camera, cell_.render);
     // The empty belt, imaged once at the start of the run: the segmenter's reference.
     RenderSettings ref_settings = cell_.render;
     ref_settings.seed = cell_.render.seed + 7777777u;
     renderer.setSettings(ref_settings);
-    const cv::Mat empty_belt = renderer.render(Scene{});
-    // How far from C a finger of any grip of a class can reach (mm): the clear-grip test only
-    // needs the mask that far around the instance.
-    std::map<std::string, double> reach_mm;
-    for (const auto& [name, w] : cfg.class_mix)
-        reach_mm[name] = ClearGripWindow::reachMm(taught[name]->grips);
-    Segmenter segmenter;
-    segmenter.setReference(empty_belt);
-    // The belt model comes from the whole frame, once per image; only the windows around the
-    // instances are thresholded (see ClearGripWindow for why a window is never segmented alone).
-    const ClearGripWindow clear_grip(segmenter, calib);
+    CellVisionSetup vision_setup;
+    vision_setup.calib = &calib;
+    for (const auto& [name, tc] : taught) vision_setup.classes.push_back(tc);
+    vision_setup.empty_belt = renderer.render(Scene{});
+    vision.start(vision_setup);
     const Grip& any_grip = cell_.classes.front().grips.front();
     ServoCell servo_cell{
         cell_.robot,  cell_.robot, cell_.X_flange_tool,
@@ -286,13 +277,13 @@ RunReport PickingCell::run() {
         render_ms += msSince(r0);
         rep.images_processed++;
         const auto v0 = std::chrono::steady_clock::now();
-        const FindResult found = finder.find(frame.image);
+        const std::vector<Instance> found = vision.locate(frame.image);
         find_ms += msSince(v0);
         const double travel = encoderTravel(t);
-        BeltModel belt;  // fitted on the first instance that needs a clear-grip test
-        bool belt_fitted = false;
-        std::vector<int> decided;  // per instance, for the live view
-        for (const Instance& inst : found.instances) {
+        bool doubt_counted = false;  // an image whose belt model is doubted counts once
+        std::vector<int> decided;    // per instance, for the live view
+        for (std::size_t i = 0; i < found.size(); ++i) {
+            const Instance& inst = found[i];
             decided.push_back(-2);
             const TaughtClass& tc = *taught.at(inst.model);
             const Eigen::Vector2d uv(inst.u, inst.v);
@@ -309,21 +300,12 @@ RunReport PickingCell::run() {
             if (tr->travel_mm == travel) {  // this sighting is the track's fix: decide on it
                 if (cfg.clear_grip_test) {
                     const auto c0 = std::chrono::steady_clock::now();
-                    if (!belt_fitted) {
-                        belt = segmenter.fitBelt(frame.image);
-                        belt_fitted = true;
-                        if (belt.belt_doubtful) rep.doubtful_belt_images++;
-                    }
                     // Reach is judged later, at the interception point: the part moves on.
-                    const std::optional<ClearGripImage> window =
-                        clear_grip.prepare(frame.image, belt, reach_mm.at(tc.name), inst);
-                    const GripChoice choice =
-                        window ? chooseGrip(*window, calib, tc.grips, tc.model.symmetryOrder(),
-                                            p_vis_C, theta, inst.scale, belt.belt_doubtful,
-                                            belt.belt_doubt)
-                               : GripChoice{};
-                    ti.grip = choice.chosen < 0 ? -1 : choice.grips[choice.chosen].grip;
-                    ti.turn_deg = choice.chosen < 0 ? 0 : choice.grips[choice.chosen].turn_deg;
+                    const CellGripDecision d = vision.decide(i);
+                    if (d.belt_doubtful && !doubt_counted) rep.doubtful_belt_images++;
+                    doubt_counted = true;
+                    ti.grip = d.grip;
+                    ti.turn_deg = d.grip < 0 ? 0 : d.turn_deg;
                     clear_grip_ms += msSince(c0);
                 } else {
                     ti.grip = 0;  // the first taught grip, unchecked
@@ -352,7 +334,7 @@ RunReport PickingCell::run() {
             tally.images = rep.images;
             ev.tally = tally;
             ev.image = frame.image;
-            ev.instances = found.instances;
+            ev.instances = found;
             ev.grips = std::move(decided);
             cfg.on_event(ev);
         }

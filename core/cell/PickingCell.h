@@ -1,7 +1,8 @@
 #pragma once
 // PickingCell: the conveyor run time of issue 6 on the simulated cell. Parts arrive on the belt
 // (PartArrivalGenerator), the camera takes an image on every encoder trigger, vision locates
-// the instances (ObjectFinder) and tests their grips on the foreground mask (clear-grip test),
+// the instances and tests their grips on the foreground mask (clear-grip test; CellVision, in
+// this process or through the vision server),
 // the tracker keeps one track per part with its pose carried by the belt, and the robot picks
 // on the fly: interception planned inside the workspace window, a joint move to the approach
 // point, look-and-move servoing (EOL or ECL) down to the grasp, close, depart, place in the
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "cell/CellEvent.h"
+#include "cell/CellVision.h"
 #include "cell/InterceptionPlanner.h"
 #include "cell/LookAndMoveServo.h"
 #include "cell/RunReport.h"
@@ -38,7 +40,7 @@ struct PickingCellConfig {
     // 76 mm across is wholly in view in at least one image, with fewer images than at FOV/2.
     double trigger_mm = 180;
     double approach_height_mm = 25;
-    double grasp_tolerance_mm = 2.0;          // farther off than this the fingers miss the part
+    double grasp_tolerance_mm = 2.0;  // farther off than this the fingers miss the part
     double close_time_s = 0.08, open_time_s = 0.05;
     double robot_speed_percent = 100;
     ServoSettings servo_settings;
@@ -49,12 +51,15 @@ struct PickingCellConfig {
 };
 
 class PickingCell {
-public:
+  public:
     // Throws std::invalid_argument naming a bad setting.
     PickingCell(const SampleCell& cell, PickingCellConfig config);
+    // With the run's own vision (LocalCellVision).
     RunReport run();
+    // With `vision` reporting the instances of every image (e.g. the vision server's client).
+    RunReport run(CellVision& vision);
 
-private:
+  private:
     const SampleCell& cell_;
     PickingCellConfig config_;
 };

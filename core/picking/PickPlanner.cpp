@@ -57,7 +57,8 @@ bool PickPlanner::reaches(const Location& X_base_tool, std::string* why) const {
 }
 
 InstancePlan PickPlanner::planInstance(const Instance& instance, const ClearGripImage& clear_image,
-                                       bool belt_doubtful, const std::string& belt_doubt) const {
+                                       bool belt_doubtful, const std::string& belt_doubt,
+                                       ReachCheck reach) const {
     InstancePlan out;
     out.instance = instance;
     const Eigen::Vector2d uv(instance.u, instance.v);
@@ -71,12 +72,14 @@ InstancePlan PickPlanner::planInstance(const Instance& instance, const ClearGrip
         out.why_none = "class '" + instance.model + "' has no taught grip";
         return out;
     }
+    ReachRule rule;  // empty: every location counts as reachable (GripChoice)
+    if (reach == ReachCheck::AtImage)
+        rule = [this](const Location& X_base_tool, std::string* why) {
+            return reaches(X_base_tool, why);
+        };
     const GripChoice choice =
         chooseGrip(clear_image, calibration_, grips->grips, grips->symmetry_order, out.p_vis_C,
-                   out.theta_vis_deg, instance.scale, belt_doubtful, belt_doubt,
-                   [this](const Location& X_base_tool, std::string* why) {
-                       return reaches(X_base_tool, why);
-                   });
+                   out.theta_vis_deg, instance.scale, belt_doubtful, belt_doubt, rule);
     for (const GripOption& o : choice.grips) {
         GripPlan plan;
         plan.number = o.grip + 1;
@@ -96,7 +99,14 @@ InstancePlan PickPlanner::planInstance(const Instance& instance, const ClearGrip
 
 PickPlan PickPlanner::plan(const cv::Mat& image) const { return plan(image, cv::Mat()); }
 
-PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& roi) const {
+void PickPlanner::setBeltReference(const cv::Mat& empty_belt) {
+    if (empty_belt.empty())
+        segmenter_.clearReference();
+    else
+        segmenter_.setReference(empty_belt);
+}
+
+PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& roi, ReachCheck reach) const {
     const auto t0 = std::chrono::steady_clock::now();
     PickPlan out;
     out.segmentation = segmenter_.segment(image, roi);
@@ -105,7 +115,7 @@ PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& roi) const {
                                      settings_.tolerance);
     for (const Instance& instance : out.find.instances)
         out.instances.push_back(planInstance(instance, clear_image, out.segmentation.belt_doubtful,
-                                             out.segmentation.belt_doubt));
+                                             out.segmentation.belt_doubt, reach));
     out.total_ms = msSince(t0);
     return out;
 }

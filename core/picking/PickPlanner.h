@@ -64,6 +64,11 @@ struct PickPlan {
     double total_ms = 0;
 };
 
+// Who judges reach: the planner at the image's moment (a part lying still: `locate`, the
+// Studio), or the caller later (a part on a moving belt: the conveyor judges it at the
+// interception point, and every location then counts as reachable here).
+enum class ReachCheck { AtImage, ByCaller };
+
 class PickPlanner {
   public:
     // Installs the classes (ShapeModel JSON and grips) for the run, each model under its class's
@@ -76,13 +81,20 @@ class PickPlanner {
     // the whole image): segmentation, search and the clear-grip test see only the inside, and a
     // finger over the outside is out of view. Throws std::invalid_argument for a roi of another
     // size or type, or one too small to fit the belt in.
-    PickPlan plan(const cv::Mat& image, const cv::Mat& roi) const;
+    PickPlan plan(const cv::Mat& image, const cv::Mat& roi,
+                  ReachCheck reach = ReachCheck::AtImage) const;
+
+    // An image of the empty belt as the segmenter's reference (Segmenter::setReference: the belt
+    // brightness B = k * reference, and a frame that is mostly part is then flagged doubtful);
+    // an empty image clears it. As the conveyor's run segments its frames.
+    void setBeltReference(const cv::Mat& empty_belt);
 
     // The plan for one instance found in an image already prepared for the clear-grip test
     // (grasp/GripChoice: the one grip decision). `belt_doubtful`: the segmenter doubts the mask
     // (no grip is then clear; `belt_doubt` says why).
     InstancePlan planInstance(const Instance& instance, const ClearGripImage& clear_image,
-                              bool belt_doubtful = false, const std::string& belt_doubt = {}) const;
+                              bool belt_doubtful = false, const std::string& belt_doubt = {},
+                              ReachCheck reach = ReachCheck::AtImage) const;
 
     const Calibration& calibration() const { return calibration_; }
     const ScaraModel& robot() const { return *robot_; }
