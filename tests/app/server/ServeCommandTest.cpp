@@ -1,8 +1,9 @@
 // `visguide serve` (issue 14), the real executable on a free local port (--port 0), driven by
 // the project's client (app/server/VisionClient) on the sample cell's database: locate replies
 // carry exactly the fields of `locate --json`; grab, next_pick (JSON and text), reload, status;
-// errors (unknown cmd, bad JSON, missing image, oversized line, tokens); four clients at once;
-// clients that vanish mid-line or mid-request; the idle timeout; SIGTERM; bad startup arguments.
+// "reach": false; the belt reference; errors (unknown cmd, bad JSON, missing image, oversized
+// line, tokens); four clients at once; clients that vanish mid-line or mid-request; the idle
+// timeout; SIGTERM; bad startup arguments.
 #include <signal.h>
 
 #include <QProcess>
@@ -101,6 +102,62 @@ class ServeCommandTest : public QObject {
             for (const json& i : reply["instances"]) picks += i["pick"].is_object();
         }
         QVERIFY(picks > 0);
+    }
+
+    // "reach": false (run --server): the client judges reach later; the grip decision is
+    // otherwise the same.
+    void locate_reachFalse_leavesReachToTheClient() {
+        VisionClient c;
+        connectClient(c);
+        for (const QString& image : images_) {
+            const json reply =
+                c.call({{"cmd", "locate"}, {"image", image.toStdString()}, {"reach", false}});
+            QVERIFY2(reply.value("ok", false), reply.dump().c_str());
+            QCOMPARE(reply["reach_checked"], json(false));
+            const json& expected = truth_[image]["instances"];
+            QCOMPARE(reply["instances"].size(), expected.size());
+            for (size_t i = 0; i < expected.size(); ++i) {
+                const json& got = reply["instances"][i];
+                QCOMPARE(got["u"], expected[i]["u"]);
+                bool all_reachable = true;
+                for (const json& g : expected[i]["grips"]) all_reachable &= g["reachable"] == true;
+                for (const json& g : got["grips"]) QCOMPARE(g["reachable"], json(true));
+                // The sample scenes' grips are all reachable: the same choice either way.
+                QVERIFY(all_reachable);
+                QCOMPARE(got["grip"], expected[i]["grip"]);
+            }
+        }
+        const json bad =
+            c.call({{"cmd", "locate"}, {"image", images_[0].toStdString()}, {"reach", "no"}});
+        QVERIFY2(!bad.value("ok", true) && QString::fromStdString(bad["error"]).contains("reach"),
+                 bad.dump().c_str());
+    }
+
+    // {"cmd": "reference"}: the empty belt as the segmenter's reference, checked against every
+    // image's size, reported by status, dropped without "image".
+    void reference_isUsedChecked_andDropped() {
+        QString why;
+        const auto s = startServer({"--db", db_, "--calib", cal_, "--port", "0"}, &why);
+        QVERIFY2(s, qPrintable(why));
+        VisionClient c;
+        c.connectTo(s->address);
+        const QString small = dir_.filePath("small_belt.png");
+        QVERIFY(cv::imwrite(small.toStdString(), cv::Mat(64, 64, CV_8U, cv::Scalar(200))));
+        json r = c.call({{"cmd", "reference"}, {"image", small.toStdString()}});
+        QVERIFY2(r.value("ok", false), r.dump().c_str());
+        QCOMPARE(r["width"], json(64));
+        QCOMPARE(c.call({{"cmd", "status"}})["reference"], json(small.toStdString()));
+        r = c.call({{"cmd", "locate"}, {"image", images_[0].toStdString()}});
+        QVERIFY2(
+            !r.value("ok", true) && QString::fromStdString(r["error"]).contains("belt reference"),
+            r.dump().c_str());
+        const json missing = c.call({{"cmd", "reference"}, {"image", "/no/such/belt.png"}});
+        QVERIFY(!missing.value("ok", true));
+        r = c.call({{"cmd", "reference"}});
+        QVERIFY2(r.value("ok", false) && r["reference"].is_null(), r.dump().c_str());
+        QVERIFY(c.call({{"cmd", "status"}})["reference"].is_null());
+        r = c.call({{"cmd", "locate"}, {"image", images_[0].toStdString()}});
+        QVERIFY(locateFields(r) == locateFields(truth_[images_[0]]));
     }
 
     void grab_locatesTheSourceImagesInOrderAndReplays() {
