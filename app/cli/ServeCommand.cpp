@@ -8,6 +8,8 @@
 //   {"cmd": "locate", "image": FILE}  the image file located: the reply carries the fields of
 //                                      `locate --json` (LocateReport.h) and "frame"
 //   {"cmd": "grab"}                    the same for the next image of --source
+//   "reach": false in locate or grab   reach left to the client (a part on a moving belt, as
+//                                      `run --server` judges it at the interception point)
 //   {"cmd": "next_pick" [, "grab": true]}
 //                                      the next instance of the last image located that has a
 //                                      clear pick and was not given yet: "pick" (the chosen

@@ -34,7 +34,9 @@ struct RunReport {
     double sim_speedup = 0;         // sim_time_s / wall_time_s
     double sim_speedup_cpu = 0;     // sim_time_s / cpu_time_s: the figure on a loaded machine
     double vision_ms_per_image = 0;       // find + clear-grip, over all images
-    double find_ms_per_image = 0;         // ObjectFinder alone, over all images
+    // CellVision::locate, over all images: the ObjectFinder alone in process; through the vision
+    // server (run --server) the whole request, its clear-grip tests included.
+    double find_ms_per_image = 0;
     double clear_grip_ms_per_image = 0;   // belt model, window masks and grip tests, ditto
     double render_ms_per_image = 0;       // the simulated camera (not vision), ditto
     double servo_converged_share = 0;
