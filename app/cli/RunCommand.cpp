@@ -173,10 +173,18 @@ int runRun(const CommandLine& args) {
         r = picking.run();
     }
     if (json) {
-        std::cout << toJson(r).dump(2) << "\n";
+        nlohmann::json doc = toJson(r);
+        // Where the frames were located: null in this process, else the server's HOST:PORT.
+        doc["vision_server"] =
+            args.has("--server") ? nlohmann::json(args.value("--server")) : nlohmann::json(nullptr);
+        std::cout << doc.dump(2) << "\n";
         return 0;
     }
     std::cout << std::fixed << std::setprecision(2) << "models:                 " << r.provenance
+              << "\n"
+              << "vision:                 "
+              << (args.has("--server") ? "the vision server at " + args.value("--server")
+                                       : std::string("in this process"))
               << "\n"
               << "settings:               " << r.parts << " parts, seed " << r.seed << ", belt "
               << r.belt_speed_mm_s << " mm/s, touching " << r.touching_share << ", clear-grip "

@@ -104,6 +104,8 @@ class RunServerCommandTest : public QObject {
             QVERIFY2(a[k] == b[k],
                      qPrintable(QString("%1: in process %2, through the server %3")
                                     .arg(k, a[k].dump().c_str(), b[k].dump().c_str())));
+        QVERIFY(a["vision_server"].is_null());
+        QCOMPARE(b["vision_server"], json(server_->address));
         // The run must have something to compare: parts picked and parts skipped.
         QVERIFY2(a["picked"].get<int>() >= 6, a.dump().c_str());
         QVERIFY2(a["skipped_no_clear_grip"].get<int>() >= 1, a.dump().c_str());
