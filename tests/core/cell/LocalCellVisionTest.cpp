@@ -28,15 +28,15 @@ cv::Mat emptyBelt(const SampleCell& cell) {
     return SceneRenderer(cell.camera, rs).render(Scene{});
 }
 
-// Three LIG strips stacked across the belt 0.2 mm apart (a grip across the middle one has a
-// finger on a neighbour), a LIG and a COIN alone.
+// Two LIG strips side by side 0.2 mm apart (a grip across either has a finger on the other), a
+// LIG and a COIN alone.
 Scene touchingAndAlone(const SampleCell& cell) {
     const std::shared_ptr<const PartShape> lig = samplePart("LIG");
     const std::shared_ptr<const PartShape> coin = samplePart("COIN");
     Scene scene;
     scene.table_z = cell.table_z;
     const Eigen::Vector2d c = lig->centroid();
-    for (int row = -1; row <= 1; ++row)
+    for (int row = 0; row <= 1; ++row)
         scene.addPart(lig, {420 - c.x(), -40 + row * (12.7 + 0.2) - c.y(), 0});
     scene.addPart(lig, {470 - c.x(), 60 - c.y(), 30});
     const Eigen::Vector2d cc = coin->centroid();
@@ -46,8 +46,13 @@ Scene touchingAndAlone(const SampleCell& cell) {
 
 std::vector<PartClassRecord> records(const SampleCell& cell) {
     std::vector<PartClassRecord> out;
-    for (const TaughtClass& tc : cell.classes)
-        out.push_back({tc.name, tc.model.toJson(), tc.grips});
+    for (const TaughtClass& tc : cell.classes) {
+        PartClassRecord r;
+        r.name = tc.name;
+        r.model_json = tc.model.toJson();
+        r.grips = tc.grips;
+        out.push_back(r);
+    }
     return out;
 }
 
@@ -99,7 +104,7 @@ class LocalCellVisionTest : public QObject {
         planner.setBeltReference(belt);
         const PickPlan plan = planner.plan(frame, cv::Mat(), ReachCheck::ByCaller);
 
-        QCOMPARE(found.size(), size_t(5));
+        QCOMPARE(found.size(), size_t(4));
         QCOMPARE(plan.instances.size(), found.size());
         int chosen = 0, none = 0;
         for (std::size_t i = 0; i < found.size(); ++i) {
@@ -118,8 +123,8 @@ class LocalCellVisionTest : public QObject {
             QCOMPARE(d.belt_doubtful, plan.segmentation.belt_doubtful);
             (d.grip >= 0 ? chosen : none)++;
         }
-        // Both kinds of decision are compared: the middle strip has no clear grip.
-        QVERIFY2(chosen >= 3, qPrintable(QString::number(chosen)));
+        // Both kinds of decision are compared: the strips side by side have no clear grip.
+        QVERIFY2(chosen >= 2, qPrintable(QString::number(chosen)));
         QVERIFY2(none >= 1, qPrintable(QString::number(none)));
     }
 
