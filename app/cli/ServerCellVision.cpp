@@ -41,6 +41,17 @@ ServerCellVision::ServerCellVision(std::string host_port, std::string token)
     }
 }
 
+ServerCellVision::~ServerCellVision() {
+    if (!reference_given_ || !client_.connected()) return;
+    try {
+        json request = {{"cmd", "reference"}};
+        if (!token_.empty()) request["token"] = token_;
+        client_.call(request, 2000);
+    } catch (const std::exception&) {
+        // The run is over; a server that does not answer now keeps the reference.
+    }
+}
+
 json ServerCellVision::call(json request) {
     if (!token_.empty()) request["token"] = token_;
     json reply;
@@ -84,6 +95,7 @@ void ServerCellVision::start(const CellVisionSetup& setup) {
                          " (serve the files `visguide run --export-cell DIR` writes)");
     }
     call({{"cmd", "reference"}, {"image", writeImage(setup.empty_belt, "empty_belt.png")}});
+    reference_given_ = true;
 }
 
 std::vector<Instance> ServerCellVision::locate(const cv::Mat& image) {

@@ -27,6 +27,9 @@ class ServerCellVision : public CellVision {
     // `host_port` as serve prints it ("listening on HOST:PORT"); `token` empty when the server
     // asks for none. Connects at once (UsageError when it cannot).
     ServerCellVision(std::string host_port, std::string token);
+    // Drops the belt reference it gave the server (best effort: the server's state is shared by
+    // all its clients) and removes the frames' folder.
+    ~ServerCellVision() override;
 
     void start(const CellVisionSetup& setup) override;
     std::vector<Instance> locate(const cv::Mat& image) override;
@@ -44,6 +47,7 @@ class ServerCellVision : public CellVision {
     const Calibration* calib_ = nullptr;
     std::vector<const TaughtClass*> classes_;
     std::vector<CellGripDecision> decisions_;  // of the last image located
+    bool reference_given_ = false;
 };
 
 }  // namespace visguide::cli

@@ -117,11 +117,12 @@ class RunServerCommandTest : public QObject {
         // The frames went through files in a folder the run owned, removed at its end.
         QVERIFY2(QDir(tmp_).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty(),
                  qPrintable(QDir(tmp_).entryList(QDir::AllEntries).join(' ')));
-        // The server did locate them (the run sent one reference and every frame).
+        // The server did locate them, and the run took its belt reference back at its end.
         VisionClient c;
         c.connectTo(server_->address);
         const json s = c.call({{"cmd", "status"}});
-        QVERIFY2(s["images"].get<int>() >= 1 && !s["reference"].is_null(), s.dump().c_str());
+        QVERIFY2(s["images"].get<int>() >= a["images"].get<int>() / 2, s.dump().c_str());
+        QVERIFY2(s["reference"].is_null(), s.dump().c_str());
     }
 
     void unreachableServer_isOneLineExit2() {
