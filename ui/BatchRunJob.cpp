@@ -1,5 +1,9 @@
 #include "BatchRunJob.h"
 
+#include <QThread>
+#include <QThreadPool>
+#include <QtConcurrent>
+
 #include "RandomScene.h"
 #include "StudioCell.h"
 #include "StudioPicking.h"
@@ -8,7 +12,20 @@
 
 namespace visguide::ui {
 
-BatchRunJob::BatchRunJob(StudioSession* session, QObject* parent) : BackgroundJob(parent), session_(session) {}
+namespace {
+// The batch's planning steps run here, not on the job's own thread: the job waits for each in
+// short slices, so Cancel is honoured at once even though PickPlanner has no cancel of its own
+// (a step in flight finishes here and is thrown away). Its own pool, so that a step never waits
+// behind the jobs (calibration, conveyor) holding the global pool's threads; destroyed, it waits
+// for a step still in flight.
+QThreadPool& planningPool() {
+    static QThreadPool pool;
+    return pool;
+}
+}  // namespace
+
+BatchRunJob::BatchRunJob(StudioSession* session, QObject* parent)
+    : BackgroundJob(parent), session_(session) {}
 
 void BatchRunJob::start(const BatchRequest& request) {
     if (isRunning()) return;
@@ -16,11 +33,14 @@ void BatchRunJob::start(const BatchRequest& request) {
     pending_ = out;
     counters_ = {};
     // Everything the worker needs, copied here on the GUI thread.
-    const std::vector<PartClassRecord> classes = StudioPicking::pickable(session_->database().loadAll());
+    const std::vector<PartClassRecord> classes =
+        StudioPicking::pickable(session_->database().loadAll());
     if (classes.empty() || request.scenes < 1 || request.parts_per_scene < 1) {
-        out->error = classes.empty() ? tr("No class with a grip in the database: teach one first.")
-                                     : tr("A batch needs at least 1 scene of at least 1 part, got %1 of %2.")
-                                           .arg(request.scenes).arg(request.parts_per_scene);
+        out->error = classes.empty()
+                         ? tr("No class with a grip in the database: teach one first.")
+                         : tr("A batch needs at least 1 scene of at least 1 part, got %1 of %2.")
+                               .arg(request.scenes)
+                               .arg(request.parts_per_scene);
         outcome_ = *out;
         emit finished(false);
         return;
@@ -33,18 +53,46 @@ void BatchRunJob::start(const BatchRequest& request) {
     const std::vector<std::string> names = session_->drawableClassNames();
     launch([this, cell = std::move(cell), calib, settings, classes, names, request, out](
                const std::atomic<bool>& cancel, const Report& report) {
+        report(0, request.scenes);  // the bar is there from the start
+        // Waits for a step on the planning pool in short slices: false when Cancel came first
+        // (the step then finishes on its own and is thrown away).
+        auto await = [&cancel](const auto& future) {
+            while (!future.isFinished()) {
+                if (cancel.load()) return false;
+                QThread::msleep(10);
+            }
+            return true;
+        };
         try {
-            const PickPlanner planner(calib, classes, settings);
+            // Installing the classes (their search models) is set-up that may take a while.
+            QFuture<std::shared_ptr<const PickPlanner>> making =
+                QtConcurrent::run(&planningPool(), [calib, classes, settings] {
+                    return std::make_shared<const PickPlanner>(calib, classes, settings);
+                });
             BatchCounters c;
+            std::shared_ptr<const PickPlanner> planner;
             for (int k = 0; k < request.scenes; ++k) {
-                if (cancel.load()) {
+                if (cancel.load() || (!planner && !await(making))) {
                     out->cancelled = true;
-                    out->error = QStringLiteral("cancelled after %1 of %2 scenes").arg(k).arg(request.scenes);
+                    out->error = QStringLiteral("cancelled after %1 of %2 scenes")
+                                     .arg(k)
+                                     .arg(request.scenes);
                     break;
                 }
-                RandomScene::fill(*cell.scene, names, calib, request.parts_per_scene, request.seed + unsigned(k),
-                                  request.touching_pairs);
-                const PickPlan plan = planner.plan(cell.grab());
+                if (!planner) planner = making.result();  // rethrows what the constructor threw
+                RandomScene::fill(*cell.scene, names, calib, request.parts_per_scene,
+                                  request.seed + unsigned(k), request.touching_pairs);
+                const cv::Mat image = cell.grab();
+                QFuture<PickPlan> planning = QtConcurrent::run(
+                    &planningPool(), [planner, image] { return planner->plan(image); });
+                if (!await(planning)) {
+                    out->cancelled = true;
+                    out->error = QStringLiteral("cancelled after %1 of %2 scenes")
+                                     .arg(k)
+                                     .arg(request.scenes);
+                    break;
+                }
+                const PickPlan plan = planning.result();
                 c.scenes += 1;
                 c.parts += int(cell.scene->parts.size());
                 c.located += int(plan.instances.size());

@@ -2,7 +2,9 @@
 // BatchRunJob: the run page's batch: N random scenes with touching parts (RandomScene), each
 // imaged and planned by the engine's PickPlanner one after the other, on a worker thread with
 // progress per scene and cancel. It works on a copy of the cell and the classes read from the
-// database when it starts, so the operator may keep teaching meanwhile.
+// database when it starts, so the operator may keep teaching meanwhile. Progress (0 of N) shows
+// at once; Cancel is honoured within a few milliseconds, set-up (installing the classes)
+// included: each planning step runs on a pool of its own and the job waits for it in slices.
 #include <QString>
 #include <memory>
 
@@ -26,7 +28,7 @@ struct BatchRequest {
     int scenes = 10;
     int parts_per_scene = 6;
     int touching_pairs = 2;
-    unsigned seed = 1;      // scene k uses seed + k
+    unsigned seed = 1;  // scene k uses seed + k
 };
 
 struct BatchOutcome {
@@ -38,7 +40,7 @@ struct BatchOutcome {
 
 class BatchRunJob : public BackgroundJob {
     Q_OBJECT
-public:
+  public:
     explicit BatchRunJob(StudioSession* session, QObject* parent = nullptr);
     ~BatchRunJob() override { stop(); }
 
@@ -46,11 +48,11 @@ public:
     // As of the last progress report (GUI thread).
     const BatchCounters& counters() const { return counters_; }
 
-public slots:
+  public slots:
     // Refused with outcome.error (and finished(false)) when no class has a grip.
     void start(const BatchRequest& request);
 
-private:
+  private:
     void collect() override;
 
     StudioSession* session_;

@@ -1,5 +1,6 @@
 #include "ConveyorRunJob.h"
 
+#include <future>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -17,15 +18,25 @@ namespace {
 // Thrown from the cell's callbacks to stop it: PickingCell::run has no cancel of its own.
 struct RunCancelled {};
 
-// The sample cell of `visguide run`, built once per process: training and teaching its three
-// classes takes seconds, and every run after the first reuses it.
-std::shared_ptr<const SampleCell> sampleCell() {
+// The sample cell of `visguide run`, built once per process on a thread of its own: training
+// and teaching its three classes takes seconds, and every run after the first reuses it. A run
+// waits for it in short slices so that Cancel is honoured during the build too; a cancelled run
+// leaves the build going, for the next run.
+std::shared_future<std::shared_ptr<const SampleCell>> sampleCell() {
     static std::mutex mutex;
-    static std::shared_ptr<const SampleCell> cell;
+    static std::shared_future<std::shared_ptr<const SampleCell>> cell;
     std::lock_guard<std::mutex> lock(mutex);
-    if (!cell) cell = std::make_shared<const SampleCell>(SampleCell::build({"COIN", "TE", "LIG"}));
+    if (!cell.valid())
+        cell =
+            std::async(std::launch::async, [] {
+                return std::make_shared<const SampleCell>(SampleCell::build({"COIN", "TE", "LIG"}));
+            }).share();
     return cell;
 }
+
+// How often the set-up and run progress is posted to the GUI thread (the heartbeat is called
+// far more often).
+constexpr std::chrono::milliseconds kProgressInterval(50);
 
 }  // namespace
 
@@ -36,6 +47,8 @@ ConveyorRunJob::ConveyorRunJob(QObject* parent) : BackgroundJob(parent) {
 }
 
 ConveyorRunJob::~ConveyorRunJob() { stop(); }
+
+void ConveyorRunJob::prepareCell() { (void)sampleCell(); }
 
 void ConveyorRunJob::start(const ConveyorRunRequest& request) {
     if (isRunning()) return;
@@ -53,8 +66,18 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
         using Clock = std::chrono::steady_clock;
         CellTally latest;
         try {
-            const std::shared_ptr<const SampleCell> cell = sampleCell();
-            if (cancel.load()) throw RunCancelled{};
+            auto checkCancel = [&] {
+                if (cancel.load()) throw RunCancelled{};
+            };
+            const auto building = sampleCell();
+            if (building.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+                post([this] { emit setupProgress(0, 0); });  // building the cell: no count yet
+                while (building.wait_for(std::chrono::milliseconds(20)) !=
+                       std::future_status::ready)
+                    checkCancel();
+            }
+            const std::shared_ptr<const SampleCell> cell = building.get();
+            checkCancel();
             PickingCellConfig cfg = request.cellConfig();
             const ConveyorFrameBuilder builder(
                 *cell, SampleCell::shiftedCalibration(cell->calib, cfg.calib_error_mm),
@@ -64,9 +87,6 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
             Clock::time_point last_tally{};
             bool tally_pending = false;
 
-            auto checkCancel = [&] {
-                if (cancel.load()) throw RunCancelled{};
-            };
             // The pacing wait, in short sleeps so that Cancel is felt within ~20 ms.
             auto waitUntilDue = [&](double t_s) {
                 for (;;) {
@@ -121,9 +141,31 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
                 tally_pending = true;
                 if (now - last_tally >= throttle->interval()) postTally(ev.t_s);
             };
+            int last_permille = -1;  // the bar only goes forward
+            auto reportShare = [&](double share) {
+                const int permille = int(share * 1000 + 0.5);
+                if (permille <= last_permille) return;
+                last_permille = permille;
+                report(permille, 1000);
+            };
             cfg.progress = [&](double share) {
                 checkCancel();
-                report(int(share * 1000 + 0.5), 1000);
+                reportShare(share);
+            };
+            // Every step of the set-up and the run: Cancel is felt within one step, and the set-up
+            // (laying out 100,000 parts takes a while) shows its progress as it goes.
+            Clock::time_point last_beat{};
+            cfg.heartbeat = [&](RunStage stage, double share) {
+                checkCancel();
+                const Clock::time_point now = Clock::now();
+                if (now - last_beat < kProgressInterval) return;
+                last_beat = now;
+                if (stage == RunStage::LayingOut) {
+                    const int parts = request.parts, laid = int(share * parts + 0.5);
+                    post([this, laid, parts] { emit setupProgress(laid, parts); });
+                } else {
+                    reportShare(share);
+                }
             };
             PickingCell picking(*cell, cfg);  // std::invalid_argument names a bad setting
             pacer.start(Clock::now());

@@ -7,10 +7,12 @@
 //   - at most FrameThrottle's rate of frames (20 per second, and no more than 2 waiting), so a
 //     fast run never floods the GUI; the last frame of a run is always shown;
 //   - the running tally at most as often, and always at the end.
-// Cancel is prompt: the cell's event and progress callbacks throw on the cancel flag (the cell
-// has no cancel of its own), and so does the pacing wait.
-// The cell (its classes trained and taught in code, a few seconds) is built on the worker the
-// first time and kept for the process.
+// Cancel is prompt at any size, set-up included: the cell's heartbeat (every part laid out,
+// every image, every robot decision), event and progress callbacks throw on the cancel flag (the
+// cell has no cancel of its own), and so does the pacing wait.
+// The cell (its classes trained and taught in code, a few seconds) is built on a thread of its
+// own the first time (or when the page is first shown: prepareCell) and kept for the process; a
+// run waits for it without blocking Cancel. setupProgress says where the set-up is.
 #include <QString>
 #include <memory>
 
@@ -46,7 +48,14 @@ class ConveyorRunJob : public BackgroundJob {
     // A bad setting is refused at once: outcome().error and finished(false), nothing started.
     void start(const visguide::ui::ConveyorRunRequest& request);
 
+    // Starts building the sample cell in the background if it is not built yet, so that the
+    // first run starts at once.
+    static void prepareCell();
+
   signals:
+    // The set-up before the first image: total 0 while the sample cell is built (first run only),
+    // then done of total parts laid out on the belt.
+    void setupProgress(int done, int total);
     void frameReady(const visguide::ui::ConveyorFrame& frame);
     void graspMade(const visguide::ui::ConveyorGrasp& grasp);
     void tallyChanged(const visguide::CellTally& tally, double t_s);

@@ -13,13 +13,17 @@
 #include "CalibrationRun.h"
 #include "FingerNumbering.h"
 #include "ImageConvert.h"
+#include "PartStacking.h"
 #include "RandomScene.h"
 #include "StudioCell.h"
 #include "StudioPicking.h"
 #include "calib/CalibratedImages.h"
 #include "calib/CalibrationFit.h"
+#include "cell/PolygonGeometry.h"
 #include "commands/ChangeGripperCommand.h"
 #include "commands/DeleteClassCommand.h"
+#include "commands/EditSceneCommand.h"
+#include "commands/ExportClassCommand.h"
 #include "commands/ImportClassCommand.h"
 #include "commands/RenameClassCommand.h"
 #include "commands/TeachGripCommand.h"
@@ -124,19 +128,41 @@ QStringList StudioSession::partClassNames() const {
 
 int StudioSession::placePart(const QString& shape_name, double x_mm, double y_mm,
                              double theta_deg) {
+    const std::vector<ScenePart> before = cell_->scene->parts;
+    Scene after = *cell_->scene;
     int id = 0;
     try {
-        id = cell_->scene->addPart(samplePart(ss(shape_name)), PlanarPose{x_mm, y_mm, theta_deg});
+        id = after.addPart(samplePart(ss(shape_name)), PlanarPose{x_mm, y_mm, theta_deg});
     } catch (const std::exception& e) {
         emit refused(tr("Cannot place \"%1\": %2").arg(shape_name, e.what()));
         return 0;
     }
+    PartStacking::settle(after.parts, id);  // laid on a part, it rests on top
+    undo_->push(new EditSceneCommand(this, tr("Place %1").arg(shape_name),
+                                     EditSceneCommand::Kind::Place, id, before, after.parts));
+    return id;
+}
+
+int StudioSession::partAt(QPointF uv) const {
+    if (showsRealImage()) return 0;
+    const std::optional<QPointF> xy = pixelToBase(uv);
+    if (!xy) return 0;
+    const Eigen::Vector2d p(xy->x(), xy->y());
+    const ScenePart* top = nullptr;
+    for (const ScenePart& part : cell_->scene->parts)
+        if (polygon::contains(part.outlineInBase(), p) &&
+            (!top || part.base_height_mm >= top->base_height_mm))
+            top = &part;
+    return top ? top->id : 0;
+}
+
+void StudioSession::applyParts(const std::vector<ScenePart>& parts) {
+    cell_->scene->parts = parts;
     run_.clear();
     pt_rob_.reset();
     emit sceneChanged();
     refreshImage();
-    setStep(TeachStep::JogToGrasp);
-    return id;
+    setStep(parts.empty() ? TeachStep::PlacePart : TeachStep::JogToGrasp);
 }
 
 int StudioSession::placePartInView(const QString& shape_name, double theta_deg) {
@@ -151,21 +177,30 @@ int StudioSession::placePartInView(const QString& shape_name, double theta_deg) 
 }
 
 void StudioSession::clearParts() {
-    cell_->scene->parts.clear();
-    run_.clear();
-    emit sceneChanged();
-    refreshImage();
-    setStep(TeachStep::PlacePart);
+    if (cell_->scene->parts.empty()) return;
+    undo_->push(new EditSceneCommand(this, tr("Clear the table"), EditSceneCommand::Kind::Place, 0,
+                                     cell_->scene->parts, {}));
 }
 
 void StudioSession::loadSampleCell() {
-    cell_->scene->parts.clear();
     // A LIG strip in the middle to teach on, a COIN beside it close enough to collide with a
     // badly placed finger, and a TE further off.
+    Scene sample = *cell_->scene;
+    sample.parts.clear();
     const Eigen::Vector2d centre = calib_.pixelToBase(calib_.imageCentre());
-    cell_->scene->addPart(samplePart("LIG"), PlanarPose{centre.x(), centre.y(), 30});
-    cell_->scene->addPart(samplePart("COIN"), PlanarPose{centre.x() - 20, centre.y() + 28, 0});
-    cell_->scene->addPart(samplePart("TE"), PlanarPose{centre.x() + 75, centre.y() - 60, 120});
+    sample.addPart(samplePart("LIG"), PlanarPose{centre.x(), centre.y(), 30});
+    sample.addPart(samplePart("COIN"), PlanarPose{centre.x() - 20, centre.y() + 28, 0});
+    sample.addPart(samplePart("TE"), PlanarPose{centre.x() + 75, centre.y() - 60, 120});
+    // Reloaded from the menu, the table's change is one undo step like any other scene edit (so
+    // that an undo after it never brings back a scene from before it); at the start it is the
+    // table as the Studio opens.
+    if (sample_loaded_)
+        undo_->push(new EditSceneCommand(this, tr("Reload the sample cell"),
+                                         EditSceneCommand::Kind::Place, 0, cell_->scene->parts,
+                                         sample.parts));
+    else
+        cell_->scene->parts = sample.parts;
+    sample_loaded_ = true;
     try {
         // The tool starts in view, above the strip, so the fingerprints are there from the start.
         cell_->robot->openi();
@@ -185,15 +220,15 @@ void StudioSession::loadSampleCell() {
 }
 
 void StudioSession::randomScene(int count, unsigned seed, int touching_pairs) {
+    Scene drawn = *cell_->scene;
     try {
-        RandomScene::fill(*cell_->scene, drawableClassNames(), calib_, count, seed, touching_pairs);
+        RandomScene::fill(drawn, drawableClassNames(), calib_, count, seed, touching_pairs);
     } catch (const std::invalid_argument& e) {
         emit refused(tr("Cannot draw a random scene: %1").arg(e.what()));
         return;
     }
-    run_.clear();
-    emit sceneChanged();
-    refreshImage();
+    undo_->push(new EditSceneCommand(this, tr("Random scene"), EditSceneCommand::Kind::Place, 0,
+                                     cell_->scene->parts, drawn.parts));
 }
 
 std::vector<std::string> StudioSession::drawableClassNames() const {
@@ -689,12 +724,33 @@ void StudioSession::deleteClass(const QString& name) {
 }
 
 bool StudioSession::exportClass(const QString& name, const QString& file, QString* error) {
+    if (const QString why = outputProblem(file); !why.isEmpty()) {
+        if (error) *error = why;
+        return false;
+    }
+    std::optional<QByteArray> before;
+    {
+        QFile old(file);
+        if (old.exists()) {
+            if (!old.open(QIODevice::ReadOnly)) {
+                if (error) *error = tr("cannot read %1 to keep it for undo").arg(file);
+                return false;
+            }
+            before = old.readAll();
+        }
+    }
     try {
         ClassExchange::exportClass(*db_, ss(name), ss(file));
     } catch (const std::exception& e) {
         if (error) *error = qs(e.what());
         return false;
     }
+    QFile written(file);
+    if (!written.open(QIODevice::ReadOnly)) {
+        if (error) *error = tr("cannot read back %1").arg(file);
+        return false;
+    }
+    undo_->push(new ExportClassCommand(this, name, file, written.readAll(), std::move(before)));
     return true;
 }
 
@@ -767,6 +823,39 @@ bool StudioSession::saveDatabaseAs(const QString& path, QString* error) {
         return false;
     }
     return openDatabase(path, error);
+}
+
+QString StudioSession::outputProblem(const QString& path) const {
+    const QFileInfo out(path);
+    if (out.absoluteFilePath() == QFileInfo(db_path_).absoluteFilePath() ||
+        (out.exists() && QFileInfo(db_path_).exists() &&
+         out.canonicalFilePath() == QFileInfo(db_path_).canonicalFilePath()))
+        return tr("%1 is the open database.").arg(path);
+    return {};
+}
+
+bool StudioSession::newDatabase(const QString& path, QString* error) {
+    auto fail = [error](const QString& why) {
+        if (error) *error = why;
+        return false;
+    };
+    if (path.trimmed().isEmpty()) return fail(tr("no file name given"));
+    if (const QString why = outputProblem(path); !why.isEmpty()) return fail(why);
+    if (QFileInfo::exists(path))
+        return fail(tr("%1 exists already: New database never overwrites a file (File > Open "
+                       "opens it).")
+                        .arg(path));
+    if (!QFileInfo(QFileInfo(path).absolutePath()).isDir())
+        return fail(tr("the folder %1 does not exist").arg(QFileInfo(path).absolutePath()));
+    return openDatabase(path, error);
+}
+
+QStringList StudioSession::deletesLostWithUndo() const {
+    QStringList names;
+    for (int i = 0; i < undo_->index(); ++i)
+        if (const auto* d = dynamic_cast<const DeleteClassCommand*>(undo_->command(i)))
+            names << d->className();
+    return names;
 }
 
 // --- calibration ---------------------------------------------------------------------------

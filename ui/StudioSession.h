@@ -104,13 +104,20 @@ class StudioSession : public QObject {
     // --- the cell -------------------------------------------------------------------------
     const Scene& scene() const;
     QStringList partClassNames() const;  // what "Place part" can put down
-    // Puts a part of the sample library at a planar pose (base mm, deg); returns its id.
+    // Puts a part of the sample library at a planar pose (base mm, deg), one undoable step
+    // (EditSceneCommand); on a part it overlaps it rests on top (PartStacking). Returns its id.
     int placePart(const QString& shape_name, double x_mm, double y_mm, double theta_deg);
+    // The topmost part whose outline holds pixel uv of the simulated camera, 0 when none (or a
+    // real image is shown).
+    int partAt(QPointF uv) const;
+    // The parts as given (what EditSceneCommand and a drag in progress call; no undo step). The
+    // teach flow goes back to jogging to the grasp: a HERE on the old scene is stale.
+    void applyParts(const std::vector<ScenePart>& parts);
     // Places it under the camera centre, where the operator would put it first.
     int placePartInView(const QString& shape_name, double theta_deg = 0);
-    void clearParts();
-    void loadSampleCell();  // the starting cell: a few parts, the robot at the safe point
-    // A random scene of `count` parts of the classes, some touching, for the run page.
+    void clearParts();      // undoable
+    void loadSampleCell();  // the starting cell: a few parts, the tool in view (a reload: undoable)
+    // A random scene of `count` parts of the classes, some touching, for the run page (undoable).
     void randomScene(int count, unsigned seed, int touching_pairs = 1);
     // The database's classes the sample library can draw, else all the library's parts.
     std::vector<std::string> drawableClassNames() const;
@@ -219,12 +226,24 @@ class StudioSession : public QObject {
     bool hasClass(const QString& name) const;
     void renameClass(const QString& from, const QString& to);  // via RenameClassCommand
     void deleteClass(const QString& name);                     // via DeleteClassCommand
+    // Through ExportClassCommand (undo removes the file it wrote, or gives an overwritten one its
+    // old contents); refused when the file is the open database.
     bool exportClass(const QString& name, const QString& file, QString* error);
     bool importClass(const QString& file, QString* error);  // via ImportClassCommand
     ModelDatabase& database();
     QString databasePath() const { return db_path_; }
     bool openDatabase(const QString& path, QString* error);
     bool saveDatabaseAs(const QString& path, QString* error);
+    // File > New database: an empty database at path, then open. Refused (false, one line in
+    // error, nothing written) when the file exists -- the open database or any other: New never
+    // overwrites; Open opens an existing one.
+    bool newDatabase(const QString& path, QString* error);
+    // Why a file the Studio is about to write cannot be path (it is the open database), empty
+    // when it can. One rule for every output: New database, Export.
+    QString outputProblem(const QString& path) const;
+    // The classes whose delete is on the undo stack (done, not undone): their undo is lost when
+    // the window closes or another database is opened (the stack is cleared), so the window asks.
+    QStringList deletesLostWithUndo() const;
 
     // --- calibration ---------------------------------------------------------------------
     const Calibration& calibration() const { return calib_; }
@@ -290,6 +309,7 @@ class StudioSession : public QObject {
     Location safe_;
     std::optional<Location> pt_rob_;
     bool closed_ = false;
+    bool sample_loaded_ = false;  // the start's sample cell is not an undo step; a reload is
     int speed_ = 20;
     QStringList trace_;
     QVector<RunInstance> run_;

@@ -2,6 +2,7 @@
 //   --db FILE          the model database (default: the last one used, else visguide-models.db
 //                      in the application data folder)
 //   --screenshot FILE  render the main window offscreen on the sample cell into FILE and exit
+//                      (with the settings of a first start: the operator's are not read or written)
 //   --page NAME        with --screenshot: bring a page to the front first (teach, library,
 //                      calibration, run, conveyor); "conveyor" plays a short fast run and is
 //                      captured live, half-way through, on a frame with both a chosen grip and
@@ -19,6 +20,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStringList>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <cstdio>
 
@@ -127,6 +129,12 @@ int main(int argc, char** argv) {
         QDir().mkpath(dir);
         db = dir + "/visguide-models.db";
     }
+
+    // A screenshot shows the Studio as it first starts, whatever the operator chose last (jog
+    // step, conveyor settings, window layout), and leaves the operator's settings untouched.
+    QTemporaryDir shotSettings;
+    if (!shotFile.isEmpty())
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, shotSettings.path());
 
     std::unique_ptr<visguide::ui::StudioSession> session;
     try {

@@ -42,7 +42,8 @@ const std::shared_ptr<const PartShape>& PartArrivalGenerator::shape(const std::s
     return it->second;
 }
 
-std::vector<PartArrival> PartArrivalGenerator::generate(int count) const {
+std::vector<PartArrival> PartArrivalGenerator::generate(
+    int count, const std::function<void(int laid_out)>& laid_out) const {
     if (count < 0) throw std::invalid_argument("part count must be >= 0");
     std::mt19937_64 rng(config_.seed);
     std::vector<std::string> names;
@@ -146,6 +147,7 @@ std::vector<PartArrival> PartArrivalGenerator::generate(int count) const {
         a.arrival_travel_mm = config_.entry_along_mm - along_.dot(p_C);
         cursor_along = std::min(cursor_along, along_.dot(p_C));
         out.push_back(a);
+        if (laid_out) laid_out(static_cast<int>(out.size()));
     }
     return out;
 }

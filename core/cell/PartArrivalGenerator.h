@@ -4,6 +4,7 @@
 // Conveyor), with exponential gaps for the arrival rate, a uniform lateral position within the
 // belt, a uniform rotation, and -- for a settable share -- placed touching or nearly touching the
 // previous part (gap in [0, touching_gap_max_mm]) rather than apart. No two parts overlap.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,7 +48,10 @@ public:
     PartArrivalGenerator(const ArrivalConfig& config, const Conveyor& conveyor,
                          std::map<std::string, std::shared_ptr<const PartShape>> shapes);
 
-    std::vector<PartArrival> generate(int count) const;
+    // laid_out, when given, is called after each part with the number laid out so far (a caller
+    // may stop a long lay-out by throwing from it).
+    std::vector<PartArrival> generate(int count,
+                                      const std::function<void(int laid_out)>& laid_out = {}) const;
 
     const std::shared_ptr<const PartShape>& shape(const std::string& class_name) const;
 

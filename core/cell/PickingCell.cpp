@@ -107,7 +107,10 @@ RunReport PickingCell::run() {
     arrival_cfg.belt_width_mm = 150;
     arrival_cfg.entry_along_mm = -170;
     const PartArrivalGenerator generator(arrival_cfg, conveyor, shapes);
-    const std::vector<PartArrival> arrivals = generator.generate(cfg.parts);
+    if (cfg.heartbeat) cfg.heartbeat(RunStage::LayingOut, 0.0);
+    const std::vector<PartArrival> arrivals = generator.generate(cfg.parts, [&](int laid_out) {
+        if (cfg.heartbeat) cfg.heartbeat(RunStage::LayingOut, double(laid_out) / cfg.parts);
+    });
     std::vector<Outcome> part_outcome(arrivals.size() + 1, Outcome::Pending);
     std::vector<double> removed_at(arrivals.size() + 1, std::numeric_limits<double>::infinity());
     std::vector<bool> part_seen(arrivals.size() + 1, false);
@@ -390,6 +393,8 @@ RunReport PickingCell::run() {
     while (true) {
         const double t_img = conveyor.timeAtTravel(k_img * cfg.trigger_mm);
         if (t_img > t_end_all && t_robot > t_end_all) break;
+        if (cfg.heartbeat)
+            cfg.heartbeat(RunStage::Running, std::min(1.0, std::min(t_img, t_robot) / t_end_all));
         if (t_img <= t_robot) {
             processImage(k_img, t_img);
             ++k_img;

@@ -19,6 +19,12 @@
 
 namespace visguide {
 
+// Where a run is, for PickingCellConfig::heartbeat.
+enum class RunStage {
+    LayingOut,  // the set-up: the parts laid out on the belt (share of cfg.parts)
+    Running,    // the run: the share of the belt time until the last part has gone past
+};
+
 struct PickingCellConfig {
     int parts = 100;
     unsigned seed = 1;
@@ -38,7 +44,7 @@ struct PickingCellConfig {
     // 76 mm across is wholly in view in at least one image, with fewer images than at FOV/2.
     double trigger_mm = 180;
     double approach_height_mm = 25;
-    double grasp_tolerance_mm = 2.0;          // farther off than this the fingers miss the part
+    double grasp_tolerance_mm = 2.0;  // farther off than this the fingers miss the part
     double close_time_s = 0.08, open_time_s = 0.05;
     double robot_speed_percent = 100;
     ServoSettings servo_settings;
@@ -46,15 +52,21 @@ struct PickingCellConfig {
     std::function<void(double)> progress;
     // Called on every image and every grasp, on the thread that runs the cell (a live view).
     std::function<void(const CellEvent&)> on_event;
+    // Called at every step, on the thread that runs the cell: each part laid out on the belt
+    // during the set-up, each image and each decision of the robot during the run -- so that a
+    // caller sees progress from the start and can stop a run of any size within milliseconds,
+    // set-up included, by throwing from it (the cell has no cancel of its own). Cheap steps:
+    // a caller that posts anything should throttle itself.
+    std::function<void(RunStage stage, double share)> heartbeat;
 };
 
 class PickingCell {
-public:
+  public:
     // Throws std::invalid_argument naming a bad setting.
     PickingCell(const SampleCell& cell, PickingCellConfig config);
     RunReport run();
 
-private:
+  private:
     const SampleCell& cell_;
     PickingCellConfig config_;
 };

@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -76,6 +77,9 @@ class StudioConveyorPageTest : public QObject {
   private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
+        // Settings of this run only: the pages remember what a run chose (jog step, conveyor
+        // settings), and a previous run's choices must not change this one.
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.filePath("config"));
         QVERIFY(dir_.isValid());
         s_ = std::make_unique<StudioSession>(dir_.filePath("models.db"));
         w_ = std::make_unique<MainWindow>(s_.get());
@@ -94,6 +98,60 @@ class StudioConveyorPageTest : public QObject {
         QVERIFY(page()->isVisible());
         QVERIFY(page()->startButton()->isEnabled());
         QVERIFY(!page()->cancelButton()->isEnabled());
+    }
+
+    // Issue 13: the first run starts at once -- the sample cell still being built (since the page
+    // was shown), the bar says so -- and Cancel is honoured during that set-up, not after it.
+    void firstRun_cellStillBuilding_showsIt_cancelHonouredAtOnce_issue13() {
+        setPace(0.0);
+        QSignalSpy setup(page()->job(), &ConveyorRunJob::setupProgress);
+        QSignalSpy done(page()->job(), &ConveyorRunJob::finished);
+        QTest::mouseClick(page()->startButton(), Qt::LeftButton);
+        QVERIFY(page()->job()->isRunning());
+        QVERIFY(page()->cancelButton()->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(!setup.isEmpty(), 5000);
+        if (setup.first().at(1).toInt() != 0)
+            QSKIP("the sample cell was built before the run started (a fast machine)");
+        QCOMPARE(page()->progressBar()->maximum(), 0);  // busy: no count while building
+        QVERIFY(page()->progressBar()->format().contains("sample cell"));
+        QElapsedTimer clock;
+        clock.start();
+        QTest::mouseClick(page()->cancelButton(), Qt::LeftButton);
+        // The build takes seconds (8.5 s on this machine under load); the wait for it is cut
+        // short. A generous bound, for a loaded machine: StudioJobBench measures it.
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 3000);
+        qInfo("cancel during the cell's build honoured in %lld ms", clock.elapsed());
+        QVERIFY(page()->job()->outcome().cancelled);
+        QVERIFY(!page()->job()->isRunning());
+        QVERIFY(page()->startButton()->isEnabled());
+        QVERIFY(page()->progressBar()->maximum() > 0);  // no busy bar left behind
+    }
+
+    // Issue 13: 100,000 parts -- minutes of laying out the belt before the first image -- show
+    // that set-up as it goes, and Cancel is honoured in the middle of it.
+    void hugeRun_layingOutShownAsItGoes_cancelHonouredDuringIt_issue13() {
+        page()->partsBox()->setValue(100000);
+        setPace(0.0);
+        QSignalSpy setup(page()->job(), &ConveyorRunJob::setupProgress);
+        QSignalSpy done(page()->job(), &ConveyorRunJob::finished);
+        QElapsedTimer clock;
+        clock.start();
+        QTest::mouseClick(page()->startButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!setup.isEmpty() && setup.last().at(1).toInt() == 100000, 30000);
+        const qint64 shown = clock.elapsed();
+        QVERIFY(page()->progressBar()->format().contains("Laying out"));
+        QCOMPARE(page()->progressBar()->maximum(), 100000);
+        QTRY_VERIFY_WITH_TIMEOUT(setup.count() >= 3, 10000);  // it counts up as it goes
+        QVERIFY(setup.last().at(0).toInt() > setup.first().at(0).toInt());
+        QVERIFY(done.isEmpty());
+        clock.restart();
+        QTest::mouseClick(page()->cancelButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 3000);
+        qInfo("100000 parts: laying out shown after %lld ms, %d parts laid out, cancel honoured "
+              "in %lld ms",
+              shown, setup.last().at(0).toInt(), clock.elapsed());
+        QVERIFY(page()->job()->outcome().cancelled);
+        QVERIFY(page()->messageLabel()->text().startsWith("Cancelled"));
     }
 
     void badSetting_isRefusedWithMessage() {

@@ -21,6 +21,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QShortcut>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -163,6 +164,9 @@ class StudioWindowTest : public QObject {
   private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's
+        // Settings of this run only: the pages remember what a run chose (jog step, conveyor
+        // settings), and a previous run's choices must not change this one.
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.filePath("config"));
         QVERIFY(dir_.isValid());
         s_ = std::make_unique<StudioSession>(dir_.filePath("models.db"));
         w_ = std::make_unique<MainWindow>(s_.get());
@@ -756,7 +760,8 @@ class StudioWindowTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
         timer.stop();
         QVERIFY2(done.first().first().toBool(), qPrintable(page->batch()->outcome().error));
-        QCOMPARE(progress.count(), 3);
+        QCOMPARE(progress.count(), 4);  // 0 of 3 at once, then one per scene
+        QCOMPARE(progress.first().at(0).toInt(), 0);
         QCOMPARE(progress.last().at(0).toInt(), 3);
         QVERIFY2(ticks >= 10, qPrintable(QString::number(ticks)));
         const BatchCounters& c = page->batch()->counters();

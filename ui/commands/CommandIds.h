@@ -5,6 +5,7 @@ namespace visguide::ui {
 
 enum CommandId {
     Cmd_ChangeGripper = 1,
+    Cmd_TurnPart = 2,  // turns of one part in a row (keys, wheel)
 };
 
 }  // namespace visguide::ui

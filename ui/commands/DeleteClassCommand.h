@@ -1,6 +1,7 @@
 #pragma once
 // DeleteClassCommand: removes a part class and its grips from the model database, keeping the
 // whole record so that undo writes it back as it was.
+#include <QString>
 #include <QUndoCommand>
 
 #include "store/PartClassRecord.h"
@@ -14,6 +15,7 @@ public:
     DeleteClassCommand(StudioSession* session, PartClassRecord record);
     void undo() override;
     void redo() override;
+    QString className() const { return QString::fromStdString(record_.name); }
 
 private:
     StudioSession* session_;

@@ -221,6 +221,13 @@ void CameraView::paintEvent(QPaintEvent*) {
 }
 
 void CameraView::wheelEvent(QWheelEvent* e) {
+    if (e->modifiers() & Qt::ShiftModifier) {
+        // Some platforms turn a Shift+wheel into a horizontal one.
+        const QPoint d = e->angleDelta();
+        emit turnRequested(widgetToPixel(e->position()), (d.y() ? d.y() : d.x()) / 120.0, false);
+        e->accept();
+        return;
+    }
     const double steps = e->angleDelta().y() / 120.0;
     setZoom(scale_ * std::pow(1.25, steps), e->position());
     e->accept();
@@ -234,6 +241,11 @@ void CameraView::mousePressEvent(QMouseEvent* e) {
         return;
     }
     if (tool_ == DrawTool::Polygon && e->button() == Qt::LeftButton) return;  // on release
+    if (e->button() == Qt::LeftButton && grabTest_ && !image_.isNull() &&
+        grabTest_(widgetToPixel(e->localPos()), e->modifiers())) {
+        grabbing_ = true;
+        return;
+    }
     if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
         dragging_ = true;
         dragged_ = false;
@@ -250,6 +262,7 @@ void CameraView::mouseMoveEvent(QMouseEvent* e) {
         hover_ = widgetToPixel(e->localPos());
         if (!polygon_.isEmpty()) update();
     }
+    if (grabbing_) emit grabMoved(widgetToPixel(e->localPos()));
     if (dragging_) {
         const QPoint d = e->pos() - lastMouse_;
         if (d.manhattanLength() > 2 || dragged_) {
@@ -261,6 +274,7 @@ void CameraView::mouseMoveEvent(QMouseEvent* e) {
         }
     }
     const QPointF uv = widgetToPixel(e->localPos());
+    lastUv_ = uv;
     const bool inside = !image_.isNull() && uv.x() >= -0.5 && uv.y() >= -0.5 &&
                         uv.x() < image_.width() - 0.5 && uv.y() < image_.height() - 0.5;
     emit cursorPixel(uv, inside);
@@ -291,6 +305,11 @@ void CameraView::mouseReleaseEvent(QMouseEvent* e) {
             polygon_ << clamped;
         hover_ = clamped;
         update();
+        return;
+    }
+    if (grabbing_ && e->button() == Qt::LeftButton) {
+        grabbing_ = false;
+        emit grabReleased(widgetToPixel(e->localPos()));
         return;
     }
     if (dragging_ && !dragged_ && e->button() == Qt::LeftButton)
@@ -354,6 +373,10 @@ void CameraView::keyPressEvent(QKeyEvent* e) {
             break;
         case Qt::Key_0:
             fitToWindow();
+            break;
+        case Qt::Key_BracketLeft:
+        case Qt::Key_BracketRight:
+            emit turnRequested(lastUv_, e->key() == Qt::Key_BracketRight ? 1 : -1, true);
             break;
         default:
             QWidget::keyPressEvent(e);

@@ -5,9 +5,13 @@
 // mouse into a rectangle (drag) or a polygon (click the vertices; double-click or Enter closes
 // it, Backspace takes the last vertex back, Escape cancels) and hands it over in pixels, once;
 // what it is for (a region of interest, a part to train) is the window's business.
+// A grab test (setGrabTest) lets the window take a left press for itself -- a part to drag on the
+// simulated table: the drag is then reported (grabMoved, grabReleased) instead of panning; Shift+
+// wheel and the [ ] keys ask for a turn (turnRequested).
 #include <QPolygonF>
 #include <QRect>
 #include <QWidget>
+#include <functional>
 
 #include "CameraOverlay.h"
 
@@ -50,6 +54,10 @@ class CameraView : public QWidget {
     // Whether the pendant's keys act now: the view frames itself in amber when they do and it
     // has focus, so the operator sees where the arrows go.
     void setKeysLive(bool live);
+    // Asked at a left press (no drawing tool) with the pixel under it: true takes the press.
+    void setGrabTest(std::function<bool(QPointF uv, Qt::KeyboardModifiers mods)> test) {
+        grabTest_ = std::move(test);
+    }
 
   signals:
     void cursorPixel(QPointF uv, bool inside);
@@ -61,6 +69,12 @@ class CameraView : public QWidget {
     // A click (no drag) with the rectangle tool: the pixel, for whoever takes a point instead.
     void rectanglePointClicked(QPointF uv);
     void drawingCancelled();
+    // A press the grab test took: the pixel under the cursor as it moves, and where it let go.
+    void grabMoved(QPointF uv);
+    void grabReleased(QPointF uv);
+    // Shift+wheel (steps: notches, + away from the operator) at uv; [ / ] (steps -1 / +1) with
+    // uv the last pixel under the cursor.
+    void turnRequested(QPointF uv, double steps, bool from_key);
 
   protected:
     void paintEvent(QPaintEvent*) override;
@@ -85,6 +99,9 @@ class CameraView : public QWidget {
     bool dragged_ = false;
     QPoint lastMouse_;
     bool keysLive_ = false;
+    std::function<bool(QPointF, Qt::KeyboardModifiers)> grabTest_;
+    bool grabbing_ = false;
+    QPointF lastUv_;  // under the cursor, last seen
     DrawTool tool_ = DrawTool::None;
     bool rubber_ = false;            // a rectangle being dragged
     QPointF rubberFrom_, rubberTo_;  // pixels

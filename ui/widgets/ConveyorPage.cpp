@@ -9,15 +9,22 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "ConveyorRunJob.h"
+#include "StudioSettings.h"
 #include "models/ConveyorCounterModel.h"
 #include "widgets/CameraView.h"
 
 namespace visguide::ui {
+
+namespace {
+QString kRunFormat() { return ConveyorPage::tr("%p% of the parts past the robot"); }
+}  // namespace
 
 ConveyorPage::ConveyorPage(QWidget* parent)
     : QWidget(parent), job_(new ConveyorRunJob(this)), model_(new ConveyorCounterModel(this)) {
@@ -98,7 +105,7 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     bar_->setObjectName("conveyorProgress");
     bar_->setRange(0, 1000);
     bar_->setValue(0);
-    bar_->setFormat(tr("%p% of the parts past the robot"));
+    bar_->setFormat(kRunFormat());
     side->addWidget(bar_);
     message_ = new QLabel(
         tr("The sample cell's COIN, TE and LIG on the belt, as `visguide run` runs them."));
@@ -128,6 +135,22 @@ ConveyorPage::ConveyorPage(QWidget* parent)
     layout->addWidget(view_, 1);
     layout->addWidget(table_);
 
+    // The settings last used (QSettings), and each change remembered at once.
+    QVector<double> paces;
+    for (int i = 0; i < pace_->count(); ++i) paces << pace_->itemData(i).toDouble();
+    showRequest(StudioSettings::conveyorRequest(QSettings(), paces));
+    auto remember = [this] {
+        QSettings settings;
+        StudioSettings::setConveyorRequest(settings, request());
+    };
+    for (QSpinBox* b : {parts_, seed_})
+        connect(b, qOverload<int>(&QSpinBox::valueChanged), this, remember);
+    for (QDoubleSpinBox* b : {belt_, touching_, calibError_})
+        connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, remember);
+    connect(clearGrip_, &QCheckBox::toggled, this, remember);
+    for (QComboBox* b : {servo_, pace_})
+        connect(b, qOverload<int>(&QComboBox::currentIndexChanged), this, remember);
+
     connect(start_, &QPushButton::clicked, this, [this] {
         started_ = false;
         job_->start(request());
@@ -139,12 +162,31 @@ ConveyorPage::ConveyorPage(QWidget* parent)
         model_->clear();
         start_->setEnabled(false);
         cancel_->setEnabled(true);
+        bar_->setFormat(kRunFormat());
+        bar_->setRange(0, 1000);
         bar_->setValue(0);
         grasp_->clear();
-        message_->setText(tr("Starting (the first run builds the cell: a few seconds)..."));
+        message_->setText(tr("Starting..."));
+    });
+    // The set-up shows from the start: a busy bar while the sample cell is built (first run
+    // only), then the parts laid out on the belt; the run's share once the belt moves.
+    connect(job_, &ConveyorRunJob::setupProgress, this, [this](int done, int total) {
+        if (!job_->isRunning()) return;  // a late report of a run already over
+        bar_->setRange(0, total);
+        bar_->setValue(done);
+        if (total == 0) {
+            bar_->setFormat(tr("Building the sample cell (first run only)"));
+            message_->setText(
+                tr("Building the sample cell: its classes are trained and taught "
+                   "once, the first run only (Cancel stops waiting)."));
+        } else {
+            bar_->setFormat(tr("Laying out the belt: %v of %m parts"));
+            message_->setText(tr("Laying out %1 parts on the belt...").arg(total));
+        }
     });
     connect(job_, &ConveyorRunJob::progress, this, [this](int done, int total) {
-        bar_->setMaximum(total);
+        bar_->setFormat(kRunFormat());
+        bar_->setRange(0, total);
         bar_->setValue(done);
     });
     connect(job_, &ConveyorRunJob::frameReady, this, &ConveyorPage::showFrame);
@@ -165,6 +207,17 @@ ConveyorRunRequest ConveyorPage::request() const {
     r.calib_error_mm = calibError_->value();
     r.pace = pace_->currentData().toDouble();
     return r;
+}
+
+void ConveyorPage::showRequest(const ConveyorRunRequest& r) {
+    parts_->setValue(r.parts);
+    seed_->setValue(int(r.seed));
+    belt_->setValue(r.belt_speed_mm_s);
+    touching_->setValue(r.touching_share);
+    clearGrip_->setChecked(r.clear_grip_test);
+    servo_->setCurrentIndex(std::max(0, servo_->findData(int(r.servo))));
+    calibError_->setValue(r.calib_error_mm);
+    pace_->setCurrentIndex(std::max(0, pace_->findData(r.pace)));
 }
 
 void ConveyorPage::showFrame(const ConveyorFrame& frame) {
@@ -190,7 +243,16 @@ void ConveyorPage::showGrasp(const ConveyorGrasp& g) {
                         .arg(g.grasp_error_mm, 0, 'f', 2));
 }
 
+void ConveyorPage::showEvent(QShowEvent* e) {
+    QWidget::showEvent(e);
+    // The first run should start at once: the sample cell is built while the operator chooses
+    // the settings.
+    ConveyorRunJob::prepareCell();
+}
+
 void ConveyorPage::showFinished(bool ok) {
+    if (bar_->maximum() == 0) bar_->setRange(0, 1000);  // no busy bar left behind
+    bar_->setFormat(kRunFormat());
     start_->setEnabled(true);
     cancel_->setEnabled(false);
     const ConveyorOutcome& o = job_->outcome();

@@ -5,7 +5,7 @@
 // possible); Start and Cancel; a camera view with every frame shown as it comes, the instances
 // found and the grip chosen for each (its fingerprints) or a "no clear grip" cross; the live
 // counters, then the full RunReport; a progress bar. The run is a ConveyorRunJob on a worker
-// thread: this page only shows what it sends.
+// thread: this page only shows what it sends. The settings are remembered (StudioSettings).
 #include <QWidget>
 
 class QCheckBox;
@@ -53,7 +53,11 @@ class ConveyorPage : public QWidget {
     QLabel* graspLabel() const { return grasp_; }
     int framesShown() const { return frames_; }
 
+  protected:
+    void showEvent(QShowEvent* e) override;
+
   private:
+    void showRequest(const ConveyorRunRequest& r);
     void showFrame(const ConveyorFrame& frame);
     void showGrasp(const ConveyorGrasp& grasp);
     void showFinished(bool ok);

@@ -81,6 +81,9 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
     fingersText_ = new QLabel;
     fingersText_->setObjectName("fingerFractions");
     fingersText_->setWordWrap(true);
+    fingersText_->setToolTip(
+        tr("Per finger, numbered from 1: the share of belt (background) under its window and its "
+           "clearance to the nearest part, in mm (negative: over a part)"));
     grid->addWidget(indicator_, row++, 0, 1, 4);
     grid->addWidget(fingersText_, row++, 0, 1, 4);
 
@@ -124,6 +127,7 @@ GripperPanel::GripperPanel(StudioSession* session, QWidget* parent)
     teachHint_ = new QLabel;
     teachHint_->setObjectName("teachHint");
     teachHint_->setWordWrap(true);
+    teachHint_->setToolTip(tr("What is still to do before Teach grip can run"));
     teachHint_->setStyleSheet("color: #805000;");
     layout->addWidget(teachHint_);
     layout->addStretch();

@@ -29,6 +29,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "SceneEditor.h"
 #include "StudioSession.h"
 #include "TeachStep.h"
 #include "widgets/CalibrationPage.h"
@@ -154,6 +155,21 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
         if (auto xy = session_->pixelToBase(uv))
             session_->placePart(flow_->shapeBox()->currentText(), xy->x(), xy->y(), 0);
     });
+    // Scene editing on the simulated table: drag a part to move it, [ ] or Shift+wheel to turn
+    // it (SceneEditor; each an undo step). Ctrl-click still places; a press off the parts pans.
+    editor_ = new SceneEditor(session_, this);
+    view_->setGrabTest([this](QPointF uv, Qt::KeyboardModifiers mods) {
+        if (mods & Qt::ControlModifier || session_->showsRealImage()) return false;
+        return editor_->press(uv);
+    });
+    connect(view_, &CameraView::grabMoved, editor_, &SceneEditor::dragTo);
+    connect(view_, &CameraView::grabReleased, editor_, &SceneEditor::release);
+    connect(view_, &CameraView::turnRequested, this, [this](QPointF uv, double steps, bool key) {
+        if (session_->showsRealImage()) return;
+        const double deg = steps * SceneEditor::kTurnStepDeg;
+        // A key turns the part selected; the wheel the part under the cursor (else the selected).
+        if (key || !editor_->turnAt(uv, deg)) editor_->turnSelected(deg);
+    });
     refreshView();
     restoreSettings();
     statusBar()->showMessage(
@@ -217,7 +233,23 @@ QDockWidget* MainWindow::addDock(const QString& title, const QString& name, QWid
 
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* create = file->addAction(tr("&New database..."), this, [this] {
+        if (!confirmUndoLoss(tr("opening another database"))) return;
+        // The session refuses an existing file; the dialog must not offer to overwrite one.
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("New model database"), QFileInfo(session_->databasePath()).absolutePath(),
+            tr("VisGuide database (*.db)"), nullptr, QFileDialog::DontConfirmOverwrite);
+        QString error;
+        if (!path.isEmpty() && !session_->newDatabase(path, &error)) {
+            session_->refuse(tr("New database refused: %1").arg(error));
+            QMessageBox::warning(this, tr("New database"),
+                                 tr("Cannot create %1:\n%2").arg(path, error));
+        }
+    });
+    create->setObjectName("newDatabaseAction");
+    create->setShortcut(QKeySequence::New);
     QAction* open = file->addAction(tr("&Open database..."), this, [this] {
+        if (!confirmUndoLoss(tr("opening another database"))) return;
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Open model database"), session_->databasePath(),
                                          tr("VisGuide database (*.db *.sqlite);;All files (*)"));
@@ -226,6 +258,7 @@ void MainWindow::buildMenus() {
             QMessageBox::warning(this, tr("Open database"),
                                  tr("Cannot open %1:\n%2").arg(path, error));
     });
+    open->setObjectName("openDatabaseAction");
     open->setShortcut(QKeySequence::Open);
     QAction* save = file->addAction(tr("&Save database as..."), this, [this] {
         const QString path =
@@ -324,6 +357,10 @@ QVector<QPair<QString, QString>> MainWindow::shortcutList() const {
             rows.push_back(
                 {b->shortcut().toString(QKeySequence::NativeText), b->text().remove('&')});
     rows.push_back({tr("Ctrl+click"), tr("Place the teach flow's shape in the camera view")});
+    rows.push_back({tr("Drag a part"), tr("Move it on the simulated table (camera view)")});
+    rows.push_back({tr("[ / ]  or  Shift+wheel"),
+                    tr("Turn the part selected / under the cursor by %1 deg (camera view)")
+                        .arg(SceneEditor::kTurnStepDeg)});
     rows.push_back(
         {tr("Wheel / + / - / 0"), tr("Zoom the camera view in, out, fit (view focused)")});
     return rows;
@@ -461,7 +498,33 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
         resizeDocks({flowDock_, teachBoxDock_}, {1, 1}, Qt::Horizontal);
 }
 
+bool MainWindow::confirmUndoLoss(const QString& what) {
+    // Deletes ask nothing while Edit > Undo can bring the class back; only when that undo is
+    // about to go (the stack is not kept past the window or the database) does the window ask.
+    const QStringList lost = session_->deletesLostWithUndo();
+    if (lost.isEmpty()) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Deleted classes"),
+                    tr("%n deleted class(es) (%1) can be brought back with Edit > Undo only until "
+                       "%2.",
+                       nullptr, lost.size())
+                        .arg(lost.join(", "), what),
+                    QMessageBox::NoButton, this);
+    box.setObjectName("undoLossBox");
+    box.setInformativeText(tr("Go on and lose their undo?"));
+    QPushButton* go = box.addButton(tr("Go on"), QMessageBox::DestructiveRole);
+    go->setObjectName("undoLossGoOn");
+    QPushButton* back = box.addButton(QMessageBox::Cancel);
+    back->setObjectName("undoLossCancel");
+    box.setDefaultButton(back);
+    box.exec();
+    return box.clickedButton() == go;
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!confirmUndoLoss(tr("the window closes"))) {
+        e->ignore();
+        return;
+    }
     saveSettings();
     e->accept();
 }

@@ -3,8 +3,10 @@
 // and gripper panel (Fig. 7) docked beside it; the model library, calibration and run pages
 // docked below; the conveyor page (a run played live) docked under the camera view, hidden until
 // asked for (the run page's button, View menu). File (open / save database), Edit (undo / redo),
-// View (overlays, zoom, docks). The camera toolbar above the view opens real images (issue 10).
-// Window layout and overlay choices persist in QSettings.
+// View (overlays, zoom, docks). File > New database makes an empty one (never over a file);
+// closing or opening another database asks first when a delete's undo would be lost. The camera
+// toolbar above the view opens real images (issue 10). Window layout and overlay choices persist in
+// QSettings.
 #include <QMainWindow>
 #include <QPair>
 #include <QString>
@@ -23,6 +25,7 @@ class ConveyorPage;
 class GripperPanel;
 class ModelLibraryWidget;
 class RunPage;
+class SceneEditor;
 class StudioSession;
 class TeachBox;
 class TeachFlowWidget;
@@ -33,6 +36,7 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(StudioSession* session, QWidget* parent = nullptr);
 
     CameraView* cameraView() const { return view_; }
+    SceneEditor* sceneEditor() const { return editor_; }
     CameraSourceBar* cameraSourceBar() const { return sourceBar_; }
     TeachBox* teachBox() const { return teachBox_; }
     GripperPanel* gripperPanel() const { return gripper_; }
@@ -51,6 +55,8 @@ class MainWindow : public QMainWindow {
     void showShortcuts();
     void showTeachGuide();
     void showAbout();
+    // Asks before the undo of a delete is lost (what: "the window closes"); true to go on.
+    bool confirmUndoLoss(const QString& what);
 
   protected:
     void closeEvent(QCloseEvent* e) override;
@@ -68,6 +74,7 @@ class MainWindow : public QMainWindow {
 
     StudioSession* session_;
     CameraView* view_;
+    SceneEditor* editor_;
     CameraSourceBar* sourceBar_;
     TeachBox* teachBox_;
     GripperPanel* gripper_;

@@ -89,7 +89,8 @@ bool ModelLibraryWidget::exportSelected(const QString& file) {
         showMessage(error, true);
         return false;
     }
-    showMessage(tr("Exported \"%1\" to %2.").arg(name, file), false);
+    showMessage(tr("Exported \"%1\" to %2 (Edit > Undo takes the export back).").arg(name, file),
+                false);
     return true;
 }
 

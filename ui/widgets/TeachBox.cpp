@@ -7,11 +7,13 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QShortcut>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
 #include "StudioSession.h"
+#include "StudioSettings.h"
 #include "widgets/JogKeyGate.h"
 
 namespace visguide::ui {
@@ -60,8 +62,14 @@ TeachBox::TeachBox(StudioSession* session, QWidget* parent)
     mode_->setToolTip(tr("Jog mode: world (base) axes, tool axes or single joints (keys 1, 2, 3)"));
     step_ = new QComboBox;
     step_->setObjectName("jogStep");
-    for (double s : {0.1, 0.5, 1.0, 5.0, 10.0, 50.0}) step_->addItem(QString::number(s), s);
-    step_->setCurrentIndex(3);
+    const QVector<double> steps = {0.1, 0.5, 1.0, 5.0, 10.0, 50.0};
+    for (double s : steps) step_->addItem(QString::number(s), s);
+    // The step last chosen (QSettings), 5 the first time.
+    step_->setCurrentIndex(step_->findData(StudioSettings::jogStep(QSettings(), steps, 5.0)));
+    connect(step_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+        QSettings settings;
+        StudioSettings::setJogStep(settings, stepSize());
+    });
     step_->setToolTip(
         tr("Jog step per key press or click, in mm (X, Y, Z) or degrees (RZ, joints)"));
     speed_ = new QSpinBox;
@@ -166,6 +174,7 @@ TeachBox::TeachBox(StudioSession* session, QWidget* parent)
     refusal_->setWordWrap(true);
     refusal_->setStyleSheet("color: #c00000;");
     refusal_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    refusal_->setToolTip(tr("Why the last jog or move was refused (the Log dock keeps them all)"));
     layout->addWidget(refusal_);
     layout->addStretch();
 

@@ -5,6 +5,7 @@
 // (J3), , and . roll (J4), Space close/open, H here, S safe, 1/2/3 world/tool/joint -- live only
 // while the teach box or the camera view has keyboard focus, or while "Jog keys everywhere" is
 // on (JogKeyGate); the indicator at the top says when they are.
+// The jog step is remembered between sessions (StudioSettings).
 // "MOVE" takes a V+ location typed as x, y, z, yaw, pitch, roll (DO MOVE TRANS(...)).
 #include <QWidget>
 
