@@ -26,10 +26,11 @@ using namespace visguide::ui;
 namespace {
 
 struct Figures {
-    qint64 first_sign_ms = -1;  // started() to the first progress (or frame) the GUI receives
-    qint64 cancel_ms = -1;      // cancel() to finished()
+    qint64 first_sign_ms = -1;    // started() to the first progress (or frame) the GUI receives
+    qint64 cancel_ms = -1;        // cancel() to finished()
     qint64 first_setup_ms = -1;   // conveyor: started() to the first set-up report
     qint64 first_layout_ms = -1;  // conveyor: ... to the first count of parts laid out
+    int laid_out = 0;             // conveyor: parts laid out by the last report
     bool cancelled = false;
 };
 
@@ -45,7 +46,8 @@ Figures measure(Job* job, Start start, int after_ms) {
     auto c1 = QObject::connect(job, &Job::progress, sign);
     QMetaObject::Connection c3;
     if constexpr (std::is_same_v<Job, ConveyorRunJob>)
-        c3 = QObject::connect(job, &ConveyorRunJob::setupProgress, [&](int, int total) {
+        c3 = QObject::connect(job, &ConveyorRunJob::setupProgress, [&](int done, int total) {
+            f.laid_out = done;
             if (f.first_setup_ms < 0) f.first_setup_ms = since_start.elapsed();
             if (total > 0 && f.first_layout_ms < 0) f.first_layout_ms = since_start.elapsed();
         });
@@ -87,9 +89,10 @@ int main(int argc, char** argv) {
         const Figures f = measure(
             &conveyor, [&] { conveyor.start(r); }, d);
         std::printf(
-            "conveyor %6d parts, cancel after %5d ms: first progress %6lld ms, "
-            "cancel honoured in %6lld ms (%s)\n",
-            parts, d, f.first_sign_ms, f.cancel_ms,
+            "conveyor %6d parts, cancel after %5d ms: first set-up report %5lld ms (parts laid "
+            "out %5lld ms; %6d by the cancel), first run progress %5lld ms, cancel honoured in "
+            "%5lld ms (%s)\n",
+            parts, d, f.first_setup_ms, f.first_layout_ms, f.laid_out, f.first_sign_ms, f.cancel_ms,
             conveyor.outcome().cancelled ? "cancelled" : qPrintable(conveyor.outcome().error));
         std::fflush(stdout);
     }
