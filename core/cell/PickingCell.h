@@ -21,6 +21,12 @@
 
 namespace visguide {
 
+// Where a run is, for PickingCellConfig::heartbeat.
+enum class RunStage {
+    LayingOut,  // the set-up: the parts laid out on the belt (share of cfg.parts)
+    Running,    // the run: the share of the belt time until the last part has gone past
+};
+
 struct PickingCellConfig {
     int parts = 100;
     unsigned seed = 1;
@@ -48,6 +54,12 @@ struct PickingCellConfig {
     std::function<void(double)> progress;
     // Called on every image and every grasp, on the thread that runs the cell (a live view).
     std::function<void(const CellEvent&)> on_event;
+    // Called at every step, on the thread that runs the cell: each part laid out on the belt
+    // during the set-up, each image and each decision of the robot during the run -- so that a
+    // caller sees progress from the start and can stop a run of any size within milliseconds,
+    // set-up included, by throwing from it (the cell has no cancel of its own). Cheap steps:
+    // a caller that posts anything should throttle itself.
+    std::function<void(RunStage stage, double share)> heartbeat;
 };
 
 class PickingCell {
