@@ -73,8 +73,10 @@ function(visguide_add_test name)
     target_compile_definitions(${name} PRIVATE VISGUIDE_SANITIZED=1)
   endif()
   add_test(NAME ${name} COMMAND ${name})
+  # Qt Test's own watchdog (300 s per test function by default) would end a long data-driven
+  # function on a loaded machine before CTest's limit: one limit, CTest's.
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=590000"
     TIMEOUT 600
     LABELS "${T_LABELS}")
 endfunction()

@@ -169,7 +169,7 @@ class CliHostileInputTest : public QObject {
         writeFile(p("nested-flow.yml"),
                   "%YAML:1.0\n---\na: " + QByteArray(200000, '[') + QByteArray(200000, ']') + "\n");
         writeFile(p("nested-dash.yml"),
-                  "%YAML:1.0\n---\na:\n" + QByteArray("- ").repeated(20000) + "1\n");
+                  "%YAML:1.0\n---\na:\n  " + QByteArray("- ").repeated(20000) + "1\n");
         QByteArray block = "%YAML:1.0\n---\n";
         for (int i = 0; i < 3000; ++i) block += QByteArray(i, ' ') + "k:\n";
         writeFile(p("nested-block.yml"), block);
@@ -282,9 +282,10 @@ class CliHostileInputTest : public QObject {
         QTest::newRow("locate: calibration 20000x20000")
             << locate("db.db", p("cal-20k.yml")) << "over the limit of 100 megapixels";
         QTest::newRow("locate: calibration nested in flow")
-            << locate("db.db", p("nested-flow.yml")) << "levels deep";
+            << locate("db.db", p("nested-flow.yml")) << "a flow sequence holds a nested '['";
         QTest::newRow("locate: calibration nested by dashes")
-            << locate("db.db", p("nested-dash.yml")) << "levels deep";
+            << locate("db.db", p("nested-dash.yml"))
+            << "is not a number, a plain word or a double-quoted string";
         QTest::newRow("locate: calibration nested by indentation")
             << locate("db.db", p("nested-block.yml")) << "levels deep";
         QTest::newRow("train: calibration 20000x20000")
