@@ -16,7 +16,7 @@ add_executable(visguide ${VISGUIDE_CLI_SOURCES})
 target_link_libraries(visguide PRIVATE opencv_core visguide_server)
 target_include_directories(visguide PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Link every core module that exists; the linker keeps what the subcommands use.
-foreach(module limits geometry robot scene camera calib vision grasp store picking cell)
+foreach(module limits geometry robot scene camera cellfile calib vision grasp store picking cell)
   if(TARGET visguide_${module})
     target_link_libraries(visguide PRIVATE visguide::${module})
   endif()

@@ -3,7 +3,7 @@
 # limits (InputLimits.h, bounded reading) sits below them all and depends on nothing.
 add_subdirectory(limits)
 add_subdirectory(geometry)
-foreach(module robot scene camera calib vision grasp store picking cell)
+foreach(module robot scene camera cellfile calib vision grasp store picking cell)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,5 +1,5 @@
 # Tests mirror the source tree: tests/core/<module>/ tests core/<module>/.
-foreach(module limits geometry robot scene camera calib vision grasp store picking cell)
+foreach(module limits geometry robot scene camera cellfile calib vision grasp store picking cell)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module}/CMakeLists.txt)
     add_subdirectory(core/${module})
   endif()

@@ -10,7 +10,7 @@ if(VISGUIDE_UI_SOURCES)
   target_include_directories(visguide_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(visguide_ui PUBLIC Qt5::Widgets Qt5::Concurrent opencv_core opencv_imgproc
                         visguide::geometry)
-  foreach(module robot scene camera calib vision grasp store cell picking)
+  foreach(module robot scene camera cellfile calib vision grasp store cell picking)
     if(TARGET visguide_${module})
       target_link_libraries(visguide_ui PUBLIC visguide::${module})
     endif()

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "camera/ImageFile.h"
+#include "cellfile/SampleCellDescription.h"
 #include "cli/CommandLine.h"
 
 namespace visguide::cli {
@@ -146,8 +147,12 @@ nlohmann::json locationJson(const Location& X) {
             {"pitch", rounded(t.pitch, 4)}, {"roll", rounded(t.roll, 4)}};
 }
 
+std::string robotOption(const CommandLine& args) {
+    return args.valueOr("--robot", sampleCellDescription().robot_model);
+}
+
 Location toolOption(const CommandLine& args) {
-    if (!args.has("--tool")) return Location::trans(0, 0, 150);
+    if (!args.has("--tool")) return sampleCellDescription().X_flange_tool;
     const std::vector<double> t = args.numbers("--tool", 6);
     return Location::trans(t[0], t[1], t[2], t[3], t[4], t[5]);
 }

@@ -56,9 +56,12 @@ std::string className(const std::string& name);
 nlohmann::json locationJson(const Location& X);
 
 // V+ TOOL (X_flange_tool) from --tool X,Y,Z,YAW,PITCH,ROLL. The default is the sample cell's
-// gripper, its tool point 150 mm below the flange: the Cobra s800's flange stroke ends 132 mm
-// above the table, so with no tool no location on the table would be reachable.
+// (samples/cell/cell.json's robot.tool: its tool point 150 mm below the flange, since the Cobra
+// s800's flange stroke ends 132 mm above the table and with no tool no location on the table
+// would be reachable).
 Location toolOption(const CommandLine& args);
+// The robot model from --robot, by default the sample cell's (robot.model).
+std::string robotOption(const CommandLine& args);
 // JSON numbers with a fixed number of decimals, so outputs diff cleanly.
 double rounded(double value, int decimals);
 

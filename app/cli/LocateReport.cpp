@@ -37,7 +37,7 @@ nlohmann::json gripJson(const GripPlan& g) {
 PlannerOptions plannerOptions(const CommandLine& args) {
     PlannerOptions o;
     o.db_path = args.value("--db");
-    o.robot_model = args.valueOr("--robot", o.robot_model);
+    o.robot_model = robotOption(args);
     o.X_flange_tool = toolOption(args);
     return o;
 }

@@ -300,7 +300,7 @@ int runOperator(const CommandLine& args) {
     const Location X_flange_tool = toolOption(args);
     const ScaraModel* robot = nullptr;
     try {
-        robot = &scaraModel(args.valueOr("--robot", "cobra-s800"));
+        robot = &scaraModel(robotOption(args));
     } catch (const std::exception& e) {
         throw UsageError(e.what());
     }

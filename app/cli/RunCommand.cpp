@@ -8,6 +8,8 @@
 
 #include "cell/PickingCell.h"
 #include "cell/SampleCell.h"
+#include "cellfile/CellFile.h"
+#include "cellfile/SampleCellDescription.h"
 #include "cli/CommandLine.h"
 #include "store/ModelDatabase.h"
 
@@ -72,11 +74,20 @@ nlohmann::json toJson(const RunReport& r) {
 
 int runRun(const CommandLine& args) {
     args.allowOnly({"--parts", "--seed", "--belt-speed", "--touching", "--no-clear-grip", "--servo",
-                    "--calib-error", "--json", "--rate", "--db"});
+                    "--calib-error", "--json", "--rate", "--db", "--cell"});
+    // The cell: a cell file, else the built-in sample cell (samples/cell/cell.json).
+    CellDescription description = sampleCellDescription();
+    if (args.has("--cell")) {
+        try {
+            description = CellFile::load(args.value("--cell"));
+        } catch (const CellFileError& e) {
+            throw UsageError(std::string("--cell: ") + e.what());
+        }
+    }
     PickingCellConfig cfg;
     cfg.parts = integerFlag(args, "--parts", 100, 1, 1000000);
     cfg.seed = static_cast<unsigned>(integerFlag(args, "--seed", 1, 0, 4294967295.0));
-    cfg.belt_speed_mm_s = args.numberOr("--belt-speed", 100, 1, 500);
+    cfg.belt_speed_mm_s = args.numberOr("--belt-speed", description.belt.speed_mm_s, 1, 500);
     cfg.touching_share = args.numberOr("--touching", 0.2, 0, 1);
     cfg.clear_grip_test = !args.has("--no-clear-grip");
     cfg.calib_error_mm = args.numberOr("--calib-error", 0, 0, 50);
@@ -103,13 +114,13 @@ int runRun(const CommandLine& args) {
                 specs.push_back({rec.name, model, rec.grips});
             }
             if (specs.empty()) throw std::invalid_argument("it holds no part classes");
-            cell =
-                SampleCell::fromClasses(specs, "classes and grips from the model database " + path);
+            cell = SampleCell::fromClasses(description, specs,
+                                           "classes and grips from the model database " + path);
         } catch (const std::exception& e) {
             throw UsageError("--db " + path + ": " + e.what());
         }
     } else {
-        cell = SampleCell::build({"COIN", "TE", "LIG"});
+        cell = SampleCell::build(description, {"COIN", "TE", "LIG"});
     }
     PickingCell picking(cell, cfg);
     const RunReport r = picking.run();
@@ -145,8 +156,9 @@ int runRun(const CommandLine& args) {
 const RegisterCommand reg{
     {"run",
      "run [--parts N] [--seed S] [--belt-speed MM_S] [--touching SHARE] [--no-clear-grip] "
-     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--json]   simulate the "
-     "conveyor cell",
+     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--cell CELL.json] [--json]  "
+     " "
+     "simulate the conveyor cell (default: the sample cell, samples/cell/cell.json)",
      {"--no-clear-grip", "--json"},
      runRun}};
 

@@ -49,7 +49,7 @@ int runTeachGrasp(const CommandLine& args) {
 
     const ScaraModel* robot = nullptr;
     try {
-        robot = &scaraModel(args.valueOr("--robot", "cobra-s800"));
+        robot = &scaraModel(robotOption(args));
     } catch (const std::exception& e) {
         throw UsageError(e.what());
     }

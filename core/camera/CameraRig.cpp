@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "camera/SimulatedCamera.h"
-
 namespace visguide {
 
 void CameraRig::add(const std::string& name, std::shared_ptr<ImageSource> source,
@@ -36,17 +34,6 @@ std::vector<std::string> CameraRig::names() const {
     std::vector<std::string> out;
     for (const auto& [n, e] : cams_) out.push_back(n);
     return out;
-}
-
-CameraRig CameraRig::sampleCell(std::shared_ptr<const Scene> scene,
-                                const RenderSettings& settings) {
-    if (!scene) throw std::invalid_argument("CameraRig::sampleCell: the scene is null");
-    CameraRig rig;
-    const CameraModel cam1 = CameraModel::downLooking(450, 0, scene->table_z, 800, 0.25);
-    const CameraModel cam2 = CameraModel::downLooking(0, 500, scene->table_z, 800, 0.25, 90);
-    rig.add("cam1", std::make_shared<SimulatedCamera>("cam1", cam1, scene, settings), cam1);
-    rig.add("cam2", std::make_shared<SimulatedCamera>("cam2", cam2, scene, settings), cam2);
-    return rig;
 }
 
 }  // namespace visguide

@@ -13,11 +13,8 @@
 
 namespace visguide {
 
-struct Scene;
-struct RenderSettings;
-
 class CameraRig {
-public:
+  public:
     // Throws std::invalid_argument for an empty name, a null source or a name already used.
     void add(const std::string& name, std::shared_ptr<ImageSource> source, CameraModel model);
     bool contains(const std::string& name) const { return cams_.count(name) > 0; }
@@ -28,12 +25,9 @@ public:
     std::vector<std::string> names() const;
     size_t size() const { return cams_.size(); }
 
-    // The sample cell: "cam1" over the table, downLooking(450, 0, table_z, 800, 0.25) (320 x 256
-    // mm field of view centred at base (450, 0)); "cam2" over the belt, downLooking(0, 500,
-    // table_z, 800, 0.25, 90). Both simulated, rendering `scene`.
-    static CameraRig sampleCell(std::shared_ptr<const Scene> scene, const RenderSettings& settings);
+    // A cell's rig is made from its description: CellDescription::cameraRig (cellfile/).
 
-private:
+  private:
     struct Entry {
         std::shared_ptr<ImageSource> source;
         CameraModel model;

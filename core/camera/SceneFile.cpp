@@ -10,7 +10,8 @@
 #include "scene/PartLibrary.h"
 
 namespace visguide {
-namespace {
+
+namespace scene_json {
 
 using json = nlohmann::json;
 
@@ -69,21 +70,41 @@ json readJson(const std::string& path) {
     if (!probe) throw SceneFileError(path + ": no such file or not readable");
     std::string text;
     try {
-        // Bounded in size, and refused unparsed when nested deeper than any scene (the parser
-        // and the json values recurse).
         text = readTextFileBounded(path, path);
-        requireJsonNesting(text, path);
+    } catch (const InputLimitError& e) {
+        throw SceneFileError(e.what());
+    }
+    return parseJsonText(text, path);
+}
+
+json parseJsonText(const std::string& text, const std::string& source) {
+    try {
+        // Refused unparsed when nested deeper than any scene (the parser and the json values
+        // recurse); the size was bounded when the file was read.
+        requireJsonNesting(text, source);
     } catch (const InputLimitError& e) {
         throw SceneFileError(e.what());
     }
     try {
         return json::parse(text);
     } catch (const json::parse_error& e) {
-        throw SceneFileError(path + ": not valid JSON: " + e.what());
+        throw SceneFileError(source + ": not valid JSON: " + oneLine(e.what()));
     } catch (const json::exception& e) {
         // e.g. out_of_range 406: a number too large for a double (1e999)
-        throw SceneFileError(path + ": not a finite number in the JSON: " + e.what());
+        throw SceneFileError(source + ": not a finite number in the JSON: " + oneLine(e.what()));
     }
+}
+
+void requireKeys(const json& obj, const std::string& source, const std::string& where,
+                 const std::set<std::string>& needed) {
+    if (!obj.is_object()) fail(source, where + " must be a JSON object");
+    for (const std::string& k : needed)
+        if (!obj.contains(k)) fail(source, where + "." + k + " is missing");
+}
+
+const std::set<std::string>& cellFileSections() {
+    static const std::set<std::string> sections{"robot", "camera", "belt", "gripper", "render"};
+    return sections;
 }
 
 std::string directoryOf(const std::string& path) {
@@ -171,6 +192,13 @@ RenderSettings parseRender(const json& r, const std::string& source, std::string
     return s;
 }
 
+}  // namespace scene_json
+
+namespace {
+
+using json = nlohmann::json;
+using namespace scene_json;
+
 ScenePartSpec parsePart(const json& p, size_t i, const std::string& source) {
     const std::string w = "parts[" + std::to_string(i) + "]";
     allowKeys(p, source, w, {"shape", "x", "y", "theta", "base_height", "upside_down"});
@@ -215,7 +243,11 @@ SceneFile SceneFile::fromJson(const json& doc, const std::string& source,
         const std::string ref = text(doc, "cell", "", source, "the document");
         const std::string path = !ref.empty() && ref[0] == '/' ? ref : base_dir + "/" + ref;
         const json cell = readJson(path);
-        allowKeys(cell, path, "the cell document", {"camera", "render", "parts"});
+        // The cell file's other sections (robot, belt, gripper) are cellfile/CellFile's to read;
+        // a scene takes its camera and lighting. "parts" was always allowed there, and ignored.
+        std::set<std::string> sections = cellFileSections();
+        sections.insert("parts");
+        allowKeys(cell, path, "the cell document", sections);
         if (cell.contains("camera")) camera = cell.at("camera");
         if (cell.contains("render")) render = cell.at("render");
         if (!camera.is_object()) fail(path, "camera must be a JSON object");

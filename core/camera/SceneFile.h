@@ -33,11 +33,11 @@
 // Unknown keys are errors (a typo must not silently render the default), as are numbers that
 // are not finite and shapes PartLibrary does not know. Every error is a SceneFileError whose
 // message names the file and the key.
+#include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "camera/CameraModel.h"
 #include "camera/RenderSettings.h"
@@ -64,8 +64,41 @@ struct ScenePartSpec {
     bool upside_down = false;
 };
 
+// The JSON field rules every description file shares (scenes here, the cell file in
+// cellfile/CellFile): each error is a SceneFileError "SOURCE: WHERE.KEY ...", one line.
+namespace scene_json {
+[[noreturn]] void fail(const std::string& source, const std::string& what);
+// Unknown keys are errors (a typo must not silently take the default), named with the known.
+void allowKeys(const nlohmann::json& obj, const std::string& source, const std::string& where,
+               const std::set<std::string>& known);
+// Each of `needed` must be there ("WHERE.KEY is missing").
+void requireKeys(const nlohmann::json& obj, const std::string& source, const std::string& where,
+                 const std::set<std::string>& needed);
+// A finite number; `fallback` when the key is absent.
+double number(const nlohmann::json& obj, const char* key, double fallback,
+              const std::string& source, const std::string& where);
+int integer(const nlohmann::json& obj, const char* key, int fallback, int lo, int hi,
+            const std::string& source, const std::string& where);
+bool boolean(const nlohmann::json& obj, const char* key, bool fallback, const std::string& source,
+             const std::string& where);
+std::string text(const nlohmann::json& obj, const char* key, const std::string& fallback,
+                 const std::string& source, const std::string& where);
+// A JSON file read through limits/TextInput (bounded size, bounded nesting) and parsed.
+nlohmann::json readJson(const std::string& path);
+// The same for a text already in memory; `source` names it.
+nlohmann::json parseJsonText(const std::string& text, const std::string& source);
+std::string directoryOf(const std::string& path);
+// The "camera" and "render" sections as a scene or a cell file holds them (keys optional,
+// defaults as documented above).
+SceneCamera parseCamera(const nlohmann::json& camera, const std::string& source);
+RenderSettings parseRender(const nlohmann::json& render, const std::string& source,
+                           std::string& polarity);
+// The top-level sections of a cell file (samples/cell/cell.json, read by cellfile/CellFile).
+const std::set<std::string>& cellFileSections();
+}  // namespace scene_json
+
 class SceneFile {
-public:
+  public:
     SceneCamera camera;
     std::string polarity = "dark-on-bright";
     RenderSettings render;

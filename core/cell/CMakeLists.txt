@@ -11,5 +11,6 @@ visguide_add_core_module(cell
     PickingCell.cpp
     SampleCell.cpp
     PolygonGeometry.cpp
-  DEPENDS visguide::geometry visguide::scene visguide::robot visguide::camera visguide::calib
+  DEPENDS visguide::geometry visguide::scene visguide::robot visguide::camera visguide::cellfile
+          visguide::calib
           visguide::vision visguide::grasp visguide::picking Eigen3::Eigen ${OpenCV_LIBS})

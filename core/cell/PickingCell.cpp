@@ -92,7 +92,8 @@ RunReport PickingCell::run() {
     const auto wall0 = std::chrono::steady_clock::now();
     const std::clock_t cpu0 = std::clock();
     const PickingCellConfig& cfg = config_;
-    const Conveyor conveyor({cfg.belt_speed_mm_s, {0.0, 1.0}, 20.0});
+    const BeltDescription& belt = cell_.description.belt;
+    const Conveyor conveyor({cfg.belt_speed_mm_s, belt.direction_base, belt.counts_per_mm});
     const Eigen::Vector2d v_belt_base = conveyor.direction() * conveyor.speed();
 
     // Arrivals.
@@ -103,9 +104,9 @@ RunReport PickingCell::run() {
     arrival_cfg.rate_per_min = cfg.rate_per_min;
     arrival_cfg.touching_share = cfg.touching_share;
     arrival_cfg.seed = cfg.seed;
-    arrival_cfg.lateral_centre_mm = 450;
-    arrival_cfg.belt_width_mm = 150;
-    arrival_cfg.entry_along_mm = -170;
+    arrival_cfg.lateral_centre_mm = belt.lateral_centre_mm;
+    arrival_cfg.belt_width_mm = belt.width_mm;
+    arrival_cfg.entry_along_mm = belt.entry_along_mm;
     const PartArrivalGenerator generator(arrival_cfg, conveyor, shapes);
     const std::vector<PartArrival> arrivals = generator.generate(cfg.parts);
     std::vector<Outcome> part_outcome(arrivals.size() + 1, Outcome::Pending);

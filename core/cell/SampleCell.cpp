@@ -5,6 +5,7 @@
 
 #include "calib/CalibrationFit.h"
 #include "camera/SceneRenderer.h"
+#include "cellfile/SampleCellDescription.h"
 #include "grasp/GraspFrames.h"
 #include "picking/GripTeacher.h"
 #include "robot/ScaraKinematics.h"
@@ -58,8 +59,14 @@ Calibration SampleCell::shiftedCalibration(const Calibration& calib, double erro
 
 SampleCell SampleCell::fromClasses(const std::vector<ClassSpec>& specs,
                                    const std::string& provenance) {
+    return fromClasses(sampleCellDescription(), specs, provenance);
+}
+
+SampleCell SampleCell::fromClasses(const CellDescription& description,
+                                   const std::vector<ClassSpec>& specs,
+                                   const std::string& provenance) {
     if (specs.empty()) throw std::invalid_argument("no part classes to run with");
-    SampleCell cell = build({});
+    SampleCell cell = build(description, {});
     const SceneRenderer renderer(cell.camera, cell.render);
     const Location X_base_vis = cell.calib.X_base_vis();
     for (const ClassSpec& spec : specs) {
@@ -70,7 +77,8 @@ SampleCell SampleCell::fromClasses(const std::vector<ClassSpec>& specs,
                 throw std::invalid_argument("class '" + spec.name + "' grip " +
                                             std::to_string(g + 1) + " has " +
                                             std::to_string(spec.grips[g].fingers.size()) +
-                                            " fingers; the cell's gripper has 2");
+                                            " fingers; the cell's gripper has " +
+                                            std::to_string(cell.description.gripper.fingers));
         TaughtClass tc;
         tc.name = spec.name;
         tc.shape = samplePart(spec.name);
@@ -79,7 +87,8 @@ SampleCell SampleCell::fromClasses(const std::vector<ClassSpec>& specs,
         Scene scene;
         scene.table_z = cell.table_z;
         const Eigen::Vector2d c = tc.shape->centroid();
-        const PlanarPose pose{450 - c.x(), 10 - c.y(), 20};
+        const PlanarPose pose{cell.description.camera.x - c.x(),
+                              cell.description.camera.y + 10 - c.y(), 20};
         scene.addPart(tc.shape, pose);
         ObjectFinder finder;
         finder.addModel(tc.model);
@@ -104,21 +113,29 @@ SampleCell SampleCell::fromClasses(const std::vector<ClassSpec>& specs,
 }
 
 SampleCell SampleCell::build(const std::vector<std::string>& class_names) {
+    return build(sampleCellDescription(), class_names);
+}
+
+SampleCell SampleCell::build(const CellDescription& description,
+                             const std::vector<std::string>& class_names) {
     SampleCell cell;
-    cell.table_z = 0;
-    cell.camera = CameraModel::downLooking(450, 0, cell.table_z, 800, 0.25);
-    cell.robot = scaraModel("cobra-s800");
-    cell.X_flange_tool = Location::trans(0, 0, 150);
-    cell.render = RenderSettings::darkOnBright();
-    cell.render.noise_sigma = 1.0;
+    cell.description = description;
+    cell.table_z = description.tableZ();
+    cell.camera = description.cameraModel();
+    cell.robot = description.robot();
+    cell.X_flange_tool = description.X_flange_tool;
+    cell.render = description.render;
     cell.calib_plane_z = cell.table_z + meccano::kThickness;
 
     // Camera-robot calibration: a target of the parts' thickness stepped over a 7 x 5 grid of
     // the view, its centre seen in the image (here: projected through the camera).
     std::vector<CalibrationPair> pairs;
+    // The grid spans 270 x 200 mm about the point under the camera (of its 320 x 256 mm view).
+    const Eigen::Vector2d centre(description.camera.x, description.camera.y);
     for (int i = 0; i < 7; ++i)
         for (int j = 0; j < 5; ++j) {
-            const Eigen::Vector3d p(450 - 135 + 45.0 * i, -100 + 50.0 * j, cell.calib_plane_z);
+            const Eigen::Vector3d p(centre.x() - 135 + 45.0 * i, centre.y() - 100 + 50.0 * j,
+                                    cell.calib_plane_z);
             pairs.push_back({cell.camera.project(p), p.head<2>()});
         }
     cell.calib = CalibrationFit::fit(pairs, CalibrationModel::Similarity, cell.calib_plane_z,
@@ -134,7 +151,8 @@ SampleCell SampleCell::build(const std::vector<std::string>& class_names) {
         Scene scene;
         scene.table_z = cell.table_z;
         const Eigen::Vector2d c = tc.shape->centroid();
-        const PlanarPose pose{450 - c.x(), 10 - c.y(), 20};
+        const PlanarPose pose{cell.description.camera.x - c.x(),
+                              cell.description.camera.y + 10 - c.y(), 20};
         scene.addPart(tc.shape, pose);
         const cv::Mat image = renderer.render(scene);
         tc.model = ShapeModel::train(name, image);
@@ -145,11 +163,15 @@ SampleCell SampleCell::build(const std::vector<std::string>& class_names) {
             const Location pt_rob = X_base_part * X_part_tool;  // HERE pt.rob
             if (!isReachable(cell.robot, pt_rob, ArmConfig::Lefty, cell.X_flange_tool))
                 throw std::runtime_error("teaching pose of " + name + " is not reachable");
+            // The cell's gripper as the operator starts with it (sample cell: 18 mm opening over
+            // 12.7 mm strips, 2.65 mm of air each side; 4 x 8 mm fingers; a 1 mm (4 px) safety
+            // margin, since half a pixel of clearance is within the mask's accuracy).
+            const GripperDescription& hand = description.gripper;
             Grip gripper;
-            gripper.opening_mm = 17.5;  // strips are 12.7 mm wide: 2.4 mm of air each side
-            gripper.fingers = {FingerShape{4.0, 8.0}, FingerShape{4.0, 8.0}};
-            // Half a pixel of clearance is within the mask's accuracy: demand 1 mm (4 px).
-            gripper.safety_margin_mm = 1.0;
+            gripper.opening_mm = hand.opening_mm;
+            gripper.fingers.assign(static_cast<std::size_t>(hand.fingers),
+                                   FingerShape{hand.finger_width_mm, hand.finger_height_mm});
+            gripper.safety_margin_mm = hand.safety_margin_mm;
             gripper.note = "taught by the sample cell";
             // Steps 8-13 as an operator's teach-grasp runs them, on the same image.
             const TaughtGrip taught =

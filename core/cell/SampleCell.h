@@ -1,8 +1,10 @@
 #pragma once
 // SampleCell: the simulated conveyor cell of issue 6 and its taught part classes.
 //
-// Layout (base frame, mm): the belt runs along +y through x = 450 at table height 0; the
-// camera of the samples, CameraModel::downLooking(450, 0, 0, 800, 0.25), sees y in [-128, 128];
+// The cell itself (robot and TOOL, table, camera, lighting, belt, gripper) is a CellDescription:
+// by default the built-in sample cell, samples/cell/cell.json (sampleCellDescription()); `run
+// --cell FILE` gives another. In the sample cell the belt runs along +y through x = 450 at table
+// height 0; the camera, CameraModel::downLooking(450, 0, 0, 800, 0.25), sees y in [-128, 128];
 // the robot (Cobra s800, TOOL 150 mm below the flange) picks in a window from y = 0 to y = 450
 // (PickingCellConfig::window), which starts in the downstream half of the view so that a grasp
 // can also be seen by the camera (ECL keeps to y <= 108).
@@ -11,7 +13,8 @@
 // model trained from one rendered image of the part alone (ShapeModel::train), and each grip
 // taught through the paper's Fig. 4 math (teachGraspStyle) from a pt.rob built where the
 // operator would put the gripper on that part: across a strip, on a hole, fingers clear of the
-// rest of the part. `provenance` says so.
+// rest of the part, with the cell's gripper (opening, fingers, safety margin). `provenance` says
+// so.
 #include <map>
 #include <memory>
 #include <string>
@@ -20,6 +23,7 @@
 #include "calib/Calibration.h"
 #include "camera/CameraModel.h"
 #include "camera/RenderSettings.h"
+#include "cellfile/CellDescription.h"
 #include "geometry/Location.h"
 #include "grasp/Grip.h"
 #include "robot/ScaraModel.h"
@@ -46,10 +50,13 @@ struct ClassSpec {
 };
 
 struct SampleCell {
+    // What the cell is; the members below are made from it (camera, table_z, robot, TOOL,
+    // render) so that the run time reads them as it always has.
+    CellDescription description;
     CameraModel camera;
-    Calibration calib;            // the correct to.cam, fitted from point pairs
+    Calibration calib;  // the correct to.cam, fitted from point pairs
     double table_z = 0;
-    double calib_plane_z = 0;     // the calibration target's face: the parts' top face
+    double calib_plane_z = 0;  // the calibration target's face: the parts' top face
     ScaraModel robot;
     Location X_flange_tool;
     RenderSettings render;
@@ -60,12 +67,17 @@ struct SampleCell {
 
     // Builds the cell and teaches `class_names` (from PartLibrary). Throws
     // std::invalid_argument for an unknown class and std::runtime_error when training fails.
+    static SampleCell build(const CellDescription& cell,
+                            const std::vector<std::string>& class_names);
+    // The same on the built-in sample cell (sampleCellDescription()).
     static SampleCell build(const std::vector<std::string>& class_names);
 
     // The same cell with classes from a model database. Their part geometry for the simulated
     // belt comes from PartLibrary (std::invalid_argument for a class it does not know); the
     // ground truth X_part_tool of each grip is found by locating the part, laid at a known pose,
     // with its own model and applying the grip through the correct calibration.
+    static SampleCell fromClasses(const CellDescription& cell, const std::vector<ClassSpec>& specs,
+                                  const std::string& provenance);
     static SampleCell fromClasses(const std::vector<ClassSpec>& specs,
                                   const std::string& provenance);
 

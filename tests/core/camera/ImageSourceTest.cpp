@@ -78,7 +78,15 @@ class ImageSourceTest : public QObject {
 
     void rig_holdsNamedCameras() {
         auto scene = std::make_shared<Scene>();
-        CameraRig rig = CameraRig::sampleCell(scene, RenderSettings());
+        // Two cameras by name, as a cell with a second camera over the belt would hold them (the
+        // sample cell's own rig, from its description, is tested in CellFileTest).
+        CameraRig rig;
+        const CameraModel cam1 = CameraModel::downLooking(450, 0, 0, 800, 0.25);
+        const CameraModel cam2 = CameraModel::downLooking(0, 500, 0, 800, 0.25, 90);
+        rig.add("cam1", std::make_shared<SimulatedCamera>("cam1", cam1, scene, RenderSettings()),
+                cam1);
+        rig.add("cam2", std::make_shared<SimulatedCamera>("cam2", cam2, scene, RenderSettings()),
+                cam2);
         QCOMPARE(rig.names(), (std::vector<std::string>{"cam1", "cam2"}));
         QCOMPARE(rig.source("cam1").size(), cv::Size(1280, 1024));
         QVERIFY(
