@@ -1,5 +1,6 @@
 #include "ConveyorRunJob.h"
 
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -9,6 +10,7 @@
 #include "RunPacer.h"
 #include "cell/PickingCell.h"
 #include "cell/SampleCell.h"
+#include "cellfile/SampleCellDescription.h"
 
 namespace visguide::ui {
 
@@ -17,13 +19,16 @@ namespace {
 // Thrown from the cell's callbacks to stop it: PickingCell::run has no cancel of its own.
 struct RunCancelled {};
 
-// The sample cell of `visguide run`, built once per process: training and teaching its three
-// classes takes seconds, and every run after the first reuses it.
-std::shared_ptr<const SampleCell> sampleCell() {
+// The cell of `visguide run` on `description`, built once per process and cell file: training
+// and teaching its three classes takes seconds, and every run after the first reuses it.
+std::shared_ptr<const SampleCell> sampleCell(const CellDescription& description) {
     static std::mutex mutex;
-    static std::shared_ptr<const SampleCell> cell;
+    static std::map<std::string, std::shared_ptr<const SampleCell>> cells;  // by source
     std::lock_guard<std::mutex> lock(mutex);
-    if (!cell) cell = std::make_shared<const SampleCell>(SampleCell::build({"COIN", "TE", "LIG"}));
+    std::shared_ptr<const SampleCell>& cell = cells[description.source];
+    if (!cell)
+        cell = std::make_shared<const SampleCell>(
+            SampleCell::build(description, {"COIN", "TE", "LIG"}));
     return cell;
 }
 
@@ -53,7 +58,8 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
         using Clock = std::chrono::steady_clock;
         CellTally latest;
         try {
-            const std::shared_ptr<const SampleCell> cell = sampleCell();
+            const std::shared_ptr<const SampleCell> cell =
+                sampleCell(request.cell ? *request.cell : sampleCellDescription());
             if (cancel.load()) throw RunCancelled{};
             PickingCellConfig cfg = request.cellConfig();
             const ConveyorFrameBuilder builder(

@@ -4,8 +4,10 @@
 // refuses a bad setting on the GUI thread with the same limits the engine enforces, so the
 // operator gets the message at once instead of after the cell has been built.
 #include <QString>
+#include <memory>
 
 #include "cell/PickingCell.h"
+#include "cellfile/CellDescription.h"
 
 namespace visguide::ui {
 
@@ -20,6 +22,9 @@ struct ConveyorRunRequest {
     // Playback: 1 plays the run at the belt's own pace (real time), k > 1 k times faster,
     // 0 as fast as the simulation goes.
     double pace = 0;
+    // The cell to run: the Studio's own (StudioSession::cellDescription); null runs the built-in
+    // sample cell (samples/cell/cell.json).
+    std::shared_ptr<const CellDescription> cell;
 
     // Why the run cannot start, empty when it can.
     QString problem() const;

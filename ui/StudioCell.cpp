@@ -1,21 +1,21 @@
 #include "StudioCell.h"
 
-#include "robot/ScaraModel.h"
-
 namespace visguide::ui {
 
-StudioCell::StudioCell()
-    : camera(CameraModel::downLooking(450, 0, kTableZ, 800, kMmPerPx)),
+StudioCell::StudioCell(const CellDescription& d)
+    : description(d),
+      camera(d.cameraModel()),
+      render(d.render),
       scene(std::make_shared<Scene>()),
-      robot(std::make_unique<SimulatedController>(scaraModel("cobra-s800"), ParallelGripper(50.0, 6.0, 10.0))) {
-    scene->table_z = kTableZ;
-    render.noise_sigma = 1.0;
-    robot->setTool(Location::trans(0, 0, kToolLength));
+      robot(std::make_unique<SimulatedController>(d.robot(), d.gripper.parallelGripper())) {
+    scene->table_z = d.tableZ();
+    robot->setTool(d.X_flange_tool);
     robot->move(safeLocation());
 }
 
 StudioCell::StudioCell(const StudioCell& o)
-    : camera(o.camera),
+    : description(o.description),
+      camera(o.camera),
       render(o.render),
       scene(std::make_shared<Scene>(*o.scene)),
       robot(std::make_unique<SimulatedController>(*o.robot)) {}
@@ -27,7 +27,5 @@ cv::Mat StudioCell::grab() const {
     table.fingers.clear();
     return SceneRenderer(camera, render).render(table);
 }
-
-Location StudioCell::safeLocation() { return Location::trans(450, -260, 300, 0, 180, 90); }
 
 }  // namespace visguide::ui

@@ -1,26 +1,25 @@
 #pragma once
-// StudioCell: the simulated cell behind the Studio, as engine objects: the sample cell's
-// Cobra s800 with its parallel gripper and TOOL, the table scene, and camera "cam1" looking
-// down on it (the sample cell's CameraRig geometry). The session owns one; a worker thread
-// (calibration) works on a copy, never on the session's.
+// StudioCell: the simulated cell behind the Studio, as engine objects made from a cell
+// description (by default the built-in sample cell, samples/cell/cell.json, the same one `visguide
+// run` uses; visguide-studio --cell FILE gives another): its robot with the parallel gripper and
+// TOOL, the table scene at the cell's table z, and camera "cam1" looking down on it. The session
+// owns one; a worker thread (calibration) works on a copy, never on the session's.
 #include <memory>
 
 #include "camera/CameraModel.h"
 #include "camera/RenderSettings.h"
 #include "camera/SceneRenderer.h"
+#include "cellfile/CellDescription.h"
 #include "robot/SimulatedController.h"
 #include "scene/Scene.h"
 
 namespace visguide::ui {
 
 struct StudioCell {
-    static constexpr double kTableZ = 110.0;      // mm: the flange's lowest z minus the tool length
-    static constexpr double kToolLength = 22.0;   // mm: flange to finger tips, along the flange z
-    static constexpr double kMmPerPx = 0.25;
-
-    StudioCell();
+    explicit StudioCell(const CellDescription& description);
     StudioCell(const StudioCell& other);
 
+    CellDescription description;
     CameraModel camera;
     RenderSettings render;
     std::shared_ptr<Scene> scene;
@@ -28,8 +27,8 @@ struct StudioCell {
 
     // The picture the camera takes of the table as it is now (fingers out of the way).
     cv::Mat grab() const;
-    // Where the robot waits: outside the field of view, tool up.
-    static Location safeLocation();
+    // Where the robot waits: outside the field of view, tool up (the description's robot.safe).
+    Location safeLocation() const { return description.X_base_safe; }
 };
 
 }  // namespace visguide::ui

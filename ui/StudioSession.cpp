@@ -18,6 +18,7 @@
 #include "StudioPicking.h"
 #include "calib/CalibratedImages.h"
 #include "calib/CalibrationFit.h"
+#include "cellfile/SampleCellDescription.h"
 #include "commands/ChangeGripperCommand.h"
 #include "commands/DeleteClassCommand.h"
 #include "commands/ImportClassCommand.h"
@@ -65,9 +66,12 @@ QString tupleText(const LocationTuple& t) {
 }  // namespace
 
 StudioSession::StudioSession(const QString& db_path, QObject* parent)
+    : StudioSession(db_path, sampleCellDescription(), parent) {}
+
+StudioSession::StudioSession(const QString& db_path, const CellDescription& cell, QObject* parent)
     : QObject(parent),
       db_path_(db_path),
-      cell_(std::make_unique<StudioCell>()),
+      cell_(std::make_unique<StudioCell>(cell)),
       undo_(new QUndoStack(this)),
       feed_(std::make_unique<CameraFeed>()),
       live_(new QTimer(this)) {
@@ -80,14 +84,28 @@ StudioSession::StudioSession(const QString& db_path, QObject* parent)
     });
     db_ = std::make_unique<ModelDatabase>(
         ModelDatabase::open(ss(db_path), OpenMode::CreateIfMissing));
-    safe_ = StudioCell::safeLocation();
+    safe_ = cell_->safeLocation();
+    // The operator starts from the cell's gripper (its fingers, opening and safety margin).
+    const GripperDescription& hand = cell.gripper;
+    gripper_.fingers = hand.fingers;
+    gripper_.finger_width_mm = hand.finger_width_mm;
+    gripper_.finger_height_mm = hand.finger_height_mm;
+    gripper_.opening_mm = hand.opening_mm;
+    gripper_.safety_margin_mm = hand.safety_margin_mm;
     applyGripper(gripper_);
-    // to.cam[cam]: the one stored with the database, else measured now with the robot.
+    // to.cam[cam]: the one stored with the database, else measured now with the robot. One
+    // measured on another table plane (a database of a cell described differently, such as the
+    // Studio's former table at z = 110 mm) does not fit this cell: measured again.
     bool have = false;
     if (auto yaml = db_->calibrationYaml("cam1")) {
         try {
             calib_ = Calibration::fromYaml(*yaml);
-            have = true;
+            have = calib_.table_z == cell_->scene->table_z;
+            if (!have)
+                emit message(tr("Stored calibration is for a table at z = %1 mm, the cell's is at "
+                                "%2 mm; recalibrating.")
+                                 .arg(calib_.table_z)
+                                 .arg(cell_->scene->table_z));
         } catch (const std::exception& e) {
             emit message(tr("Stored calibration unreadable (%1); recalibrating.").arg(e.what()));
         }
@@ -110,6 +128,8 @@ StudioSession::StudioSession(const QString& db_path, QObject* parent)
 }
 
 StudioSession::~StudioSession() = default;
+
+const CellDescription& StudioSession::cellDescription() const { return cell_->description; }
 
 ModelDatabase& StudioSession::database() { return *db_; }
 const Scene& StudioSession::scene() const { return *cell_->scene; }
@@ -279,7 +299,8 @@ Location StudioSession::here() const { return cell_->robot->here(); }
 
 Location StudioSession::startLocation() const {
     const Eigen::Vector2d centre = calib_.pixelToBase(calib_.imageCentre());
-    return Location::trans(centre.x(), centre.y(), 150, 0, 180, 180);
+    // 40 mm above the table: in view, clear of the parts, low enough to jog down to a grasp.
+    return Location::trans(centre.x(), centre.y(), cell_->scene->table_z + 40, 0, 180, 180);
 }
 
 void StudioSession::robotMovedByOperator() {

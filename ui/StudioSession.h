@@ -35,6 +35,7 @@ class QUndoStack;
 
 namespace visguide {
 class CalibratedImages;
+struct CellDescription;
 class ModelDatabase;
 class PickPlanner;
 struct TrainingSelection;
@@ -95,8 +96,10 @@ struct ClassSummary {
 class StudioSession : public QObject {
     Q_OBJECT
   public:
-    // Opens (creating if needed) the model database at db_path and builds the sample cell.
+    // Opens (creating if needed) the model database at db_path and builds the simulated cell
+    // from `cell` (by default the built-in sample cell, samples/cell/cell.json).
     explicit StudioSession(const QString& db_path, QObject* parent = nullptr);
+    StudioSession(const QString& db_path, const CellDescription& cell, QObject* parent = nullptr);
     ~StudioSession() override;
 
     QUndoStack* undoStack() const { return undo_; }
@@ -230,6 +233,8 @@ class StudioSession : public QObject {
     const Calibration& calibration() const { return calib_; }
     void setCalibration(const Calibration& c);  // accept
     StudioCell& cell() const { return *cell_; }
+    // What the simulated cell is (the Conveyor page runs the same cell).
+    const CellDescription& cellDescription() const;
 
     // --- the run page --------------------------------------------------------------------
     // The engine's PickPlanner on the current image, with the database's classes that have grips.

@@ -112,11 +112,11 @@ struct OperatorPose {
 struct FingerCheck {
     std::vector<double> clearance_mm;  // per finger, to the nearest part
     std::vector<bool> in_view;
-    std::vector<V> centre_base;        // per finger, mm
-    double width_mm = 0;     // the grasped part's extent along the closing line through G
-    double g_depth_mm = 0;   // G's distance into the material (< 0 off it)
+    std::vector<V> centre_base;  // per finger, mm
+    double width_mm = 0;         // the grasped part's extent along the closing line through G
+    double g_depth_mm = 0;       // G's distance into the material (< 0 off it)
     bool on_belt = false;
-    double margin_mm = 0;    // the search's score
+    double margin_mm = 0;  // the search's score
 };
 
 struct Setup {
@@ -289,8 +289,8 @@ int runOperator(const CommandLine& args) {
     s.gs.y_off = gs[1];
     s.gs.rz_off = gs[2];
     s.gs.z_off = gs[3];
-    s.has_fingers = args.has("--opening") || args.has("--finger-width") ||
-                    args.has("--finger-height");
+    s.has_fingers =
+        args.has("--opening") || args.has("--finger-width") || args.has("--finger-height");
     if (s.has_fingers) {
         s.grip.opening_mm = args.number("--opening", 0.0, 500.0);
         const double w = args.number("--finger-width", 1e-3, 200.0);
@@ -344,9 +344,8 @@ int runOperator(const CommandLine& args) {
 
     std::cout << "pt.rob " << tuple(here, 6) << "\n";
     std::cout << std::fixed << std::setprecision(4) << "C_vis " << o.p_vis_C.x() << ","
-              << o.p_vis_C.y() << "  G_vis " << o.p_vis_G.x() << "," << o.p_vis_G.y()
-              << "  arm " << (robot_ctl.config() == ArmConfig::Righty ? "righty" : "lefty")
-              << "\n";
+              << o.p_vis_C.y() << "  G_vis " << o.p_vis_G.x() << "," << o.p_vis_G.y() << "  arm "
+              << (robot_ctl.config() == ArmConfig::Righty ? "righty" : "lefty") << "\n";
     if (s.has_fingers) {
         const FingerCheck c = checkFingers(s, scene, renderer, o);
         for (size_t f = 0; f < c.clearance_mm.size(); ++f)

@@ -1,6 +1,8 @@
-// visguide-studio [--db FILE] [--screenshot FILE [--page NAME]]
+// visguide-studio [--db FILE] [--cell CELL.json] [--screenshot FILE [--page NAME]]
 //   --db FILE          the model database (default: the last one used, else visguide-models.db
 //                      in the application data folder)
+//   --cell CELL.json   the simulated cell (default: the built-in sample cell, samples/cell/
+//                      cell.json, the one `visguide run` uses); a bad file is exit 2
 //   --screenshot FILE  render the main window offscreen on the sample cell into FILE and exit
 //   --page NAME        with --screenshot: bring a page to the front first (teach, library,
 //                      calibration, run, conveyor); "conveyor" plays a short fast run and is
@@ -24,6 +26,8 @@
 
 #include "ConveyorRunJob.h"
 #include "StudioSession.h"
+#include "cellfile/CellFile.h"
+#include "cellfile/SampleCellDescription.h"
 #include "widgets/ConveyorPage.h"
 #include "widgets/MainWindow.h"
 
@@ -81,7 +85,9 @@ int main(int argc, char** argv) {
         "With --screenshot: the page in front (teach, library, calibration, run, conveyor; "
         "conveyor is captured during a short live run).",
         "NAME");
+    QCommandLineOption cellOpt("cell", "Cell file (default: the sample cell).", "CELL.json");
     parser.addOption(dbOpt);
+    parser.addOption(cellOpt);
     parser.addOption(shotOpt);
     parser.addOption(pageOpt);
     if (!parser.parse(args)) {
@@ -103,6 +109,15 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "visguide-studio: --page takes one of %s, with --screenshot\n",
                      qPrintable(pages.join(", ")));
         return 2;
+    }
+    visguide::CellDescription cell = visguide::sampleCellDescription();
+    if (parser.isSet(cellOpt)) {
+        try {
+            cell = visguide::CellFile::load(parser.value(cellOpt).toStdString());
+        } catch (const visguide::CellFileError& e) {
+            std::fprintf(stderr, "visguide-studio: --cell: %s\n", e.what());
+            return 2;
+        }
     }
     // With no display at all, run offscreen and leave a screenshot instead of failing.
     QString shotFile = parser.value(shotOpt);
@@ -130,7 +145,7 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<visguide::ui::StudioSession> session;
     try {
-        session = std::make_unique<visguide::ui::StudioSession>(db);
+        session = std::make_unique<visguide::ui::StudioSession>(db, cell);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "visguide-studio: cannot open the cell with database %s: %s\n",
                      qPrintable(db), e.what());

@@ -4,7 +4,7 @@ file(GLOB VISGUIDE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 foreach(src ${VISGUIDE_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  foreach(module geometry robot scene camera calib vision grasp store picking cell)
+  foreach(module geometry robot scene camera cellfile calib vision grasp store picking cell)
     if(TARGET visguide_${module})
       target_link_libraries(${name} PRIVATE visguide::${module})
     endif()

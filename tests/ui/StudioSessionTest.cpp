@@ -107,7 +107,8 @@ class StudioSessionTest : public QObject {
     void clearGrip_overThePartIsClearAndGivesGsm() {
         // The sample LIG lies at the image centre at 30 deg; the tool along it (roll 150).
         const Eigen::Vector2d c = s_->calibration().pixelToBase(s_->calibration().imageCentre());
-        QVERIFY(s_->moveTo(Location::trans(c.x(), c.y(), 112, 0, 180, 150)));
+        // The tool point 2 mm above the cell's table: at mid-thickness of the 3.5 mm strip.
+        QVERIFY(s_->moveTo(Location::trans(c.x(), c.y(), s_->scene().table_z + 2, 0, 180, 150)));
         const ClearGripState st = s_->clearGrip();
         QVERIFY2(st.clear, qPrintable(st.reason));
         QVERIFY(st.gs.has_value());

@@ -33,6 +33,7 @@
 #include "BatchRunJob.h"
 #include "CalibrationJob.h"
 #include "StudioSession.h"
+#include "cellfile/CellDescription.h"
 #include "models/ClassTreeModel.h"
 #include "store/ModelDatabase.h"
 #include "widgets/CalibrationPage.h"
@@ -230,17 +231,20 @@ class StudioWindowTest : public QObject {
         QVERIFY(w_->teachFlow()->nextLabel()->text().contains("Jog"));
 
         // MOVE above it, tool along the strip, then jog down with the teach box keys.
-        typeMove(QStringLiteral("%1, %2, 150, 0, 180, 180")
+        // 40 mm above the cell's table, then 38 mm down: the tool point 2 mm above it.
+        const double above = s_->scene().table_z + 40, grasp_z = s_->scene().table_z + 2;
+        typeMove(QStringLiteral("%1, %2, %3, 0, 180, 180")
                      .arg(placed.x, 0, 'f', 3)
-                     .arg(placed.y, 0, 'f', 3));
-        QVERIFY(qAbs(s_->here().translation().z() - 150) < 1e-6);
+                     .arg(placed.y, 0, 'f', 3)
+                     .arg(above, 0, 'f', 3));
+        QVERIFY(qAbs(s_->here().translation().z() - above) < 1e-6);
         setStep(10.0);
         press(Qt::Key_PageDown, 3);
         setStep(1.0);
         press(Qt::Key_PageDown, 8);
-        QVERIFY2(qAbs(s_->here().translation().z() - 112) < 1e-6,
+        QVERIFY2(qAbs(s_->here().translation().z() - grasp_z) < 1e-6,
                  qPrintable(QString::number(s_->here().translation().z())));
-        QVERIFY(w_->teachBox()->locationLabel()->text().contains("112.00"));
+        QVERIFY(w_->teachBox()->locationLabel()->text().contains(QString::number(grasp_z, 'f', 2)));
 
         // CLOSE: CLOSEI / OPENI / CLOSEI.
         QSignalSpy gripper(s_.get(), &StudioSession::gripperStateChanged);
@@ -307,7 +311,7 @@ class StudioWindowTest : public QObject {
         QVERIFY(qAbs(gs.y_off - shown[1]) < 0.006);
         QVERIFY(qAbs(gs.rz_off - shown[2]) < 0.006);
         QVERIFY(qAbs(gs.z_off - shown[3]) < 0.006);
-        QCOMPARE(rec->grips[0].opening_mm, 16.0);
+        QCOMPARE(rec->grips[0].opening_mm, s_->cellDescription().gripper.opening_mm);
         QCOMPARE(int(rec->grips[0].fingers.size()), 2);
         QVERIFY(rec->grips[0].pt_rob.isApprox(pt_rob, 1e-9, 1e-9));  // the operator's HERE
         QVERIFY(!rec->model_json.empty());
@@ -416,8 +420,10 @@ class StudioWindowTest : public QObject {
     // Issue 13: "Teach grip" needs the gripper closed, and says so in one line.
     void teach_withGripperOpen_isRefusedInOneLine_issue13() {
         const Eigen::Vector2d c = s_->calibration().pixelToBase(s_->calibration().imageCentre());
-        typeMove(
-            QStringLiteral("%1, %2, 112, 0, 180, 150").arg(c.x(), 0, 'f', 3).arg(c.y(), 0, 'f', 3));
+        typeMove(QStringLiteral("%1, %2, %3, 0, 180, 150")
+                     .arg(c.x(), 0, 'f', 3)
+                     .arg(c.y(), 0, 'f', 3)
+                     .arg(s_->scene().table_z + 2, 0, 'f', 3));
         QVERIFY(!s_->gripperClosed());
         QTest::keyClick(w_->cameraView(), Qt::Key_H);  // HERE with the gripper open: no tick
         QVERIFY(s_->teachStep() != TeachStep::MoveAway);
@@ -447,8 +453,10 @@ class StudioWindowTest : public QObject {
     void teach_fingerOntoNeighbour_turnsRed() {
         // The sample LIG at the image centre (30 deg) with the COIN above it (+y).
         const Eigen::Vector2d c = s_->calibration().pixelToBase(s_->calibration().imageCentre());
-        typeMove(
-            QStringLiteral("%1, %2, 112, 0, 180, 150").arg(c.x(), 0, 'f', 3).arg(c.y(), 0, 'f', 3));
+        typeMove(QStringLiteral("%1, %2, %3, 0, 180, 150")
+                     .arg(c.x(), 0, 'f', 3)
+                     .arg(c.y(), 0, 'f', 3)
+                     .arg(s_->scene().table_z + 2, 0, 'f', 3));
         QVERIFY2(indicatorGreen(), qPrintable(s_->clearGrip().reason));
         w_->teachBox()->modeBox()->setCurrentIndex(0);
         setStep(10.0);

@@ -164,6 +164,7 @@ ConveyorRunRequest ConveyorPage::request() const {
     r.servo = ServoStructure(servo_->currentData().toInt());
     r.calib_error_mm = calibError_->value();
     r.pace = pace_->currentData().toDouble();
+    r.cell = cell_;
     return r;
 }
 

@@ -7,6 +7,9 @@
 // counters, then the full RunReport; a progress bar. The run is a ConveyorRunJob on a worker
 // thread: this page only shows what it sends.
 #include <QWidget>
+#include <memory>
+
+#include "cellfile/CellDescription.h"
 
 class QCheckBox;
 class QComboBox;
@@ -33,6 +36,8 @@ class ConveyorPage : public QWidget {
 
     // The request the settings describe now.
     ConveyorRunRequest request() const;
+    // The cell the runs use (the Studio's); until set, the built-in sample cell.
+    void setCell(std::shared_ptr<const CellDescription> cell) { cell_ = std::move(cell); }
 
     ConveyorRunJob* job() const { return job_; }
     ConveyorCounterModel* counters() const { return model_; }
@@ -58,6 +63,7 @@ class ConveyorPage : public QWidget {
     void showGrasp(const ConveyorGrasp& grasp);
     void showFinished(bool ok);
 
+    std::shared_ptr<const CellDescription> cell_;
     ConveyorRunJob* job_;
     ConveyorCounterModel* model_;
     CameraView* view_;

@@ -28,9 +28,11 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <memory>
 
 #include "StudioSession.h"
 #include "TeachStep.h"
+#include "cellfile/CellDescription.h"
 #include "widgets/CalibrationPage.h"
 #include "widgets/CameraSourceBar.h"
 #include "widgets/CameraView.h"
@@ -69,6 +71,7 @@ MainWindow::MainWindow(StudioSession* session, QWidget* parent)
     calibration_ = new CalibrationPage(session_);
     run_ = new RunPage(session_);
     conveyor_ = new ConveyorPage;
+    conveyor_->setCell(std::make_shared<const CellDescription>(session_->cellDescription()));
 
     flowDock_ = addDock(tr("Teach flow"), "teachFlowDock", flow_, Qt::LeftDockWidgetArea);
     teachBoxDock_ = addDock(tr("Teach box"), "teachBoxDock", teachBox_, Qt::RightDockWidgetArea);
