@@ -61,7 +61,8 @@ class StudioSessionTest : public QObject {
     }
 
     void jog_worldX_movesToolByStep() {
-        QVERIFY(s_->moveTo(Location::trans(450, 0, 200, 0, 180, 180)));
+        // 90 mm above the cell's table, in view and well inside the z stroke.
+        QVERIFY(s_->moveTo(Location::trans(450, 0, s_->scene().table_z + 90, 0, 180, 180)));
         QSignalSpy moved(s_.get(), &StudioSession::robotMoved);
         QSignalSpy clear(s_.get(), &StudioSession::clearGripChanged);
         const double x0 = s_->here().translation().x();
