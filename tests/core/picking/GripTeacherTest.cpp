@@ -16,11 +16,14 @@ const SampleCell& cell() {
     static const SampleCell c = SampleCell::build({"LIG"});
     return c;
 }
+// The sample cell's gripper (samples/cell/cell.json), as the operator teaches with it.
 Grip gripper() {
+    const GripperDescription& hand = cell().description.gripper;
     Grip g;
-    g.opening_mm = 17.5;
-    g.fingers = {FingerShape{4.0, 8.0}, FingerShape{4.0, 8.0}};
-    g.safety_margin_mm = 1.0;
+    g.opening_mm = hand.opening_mm;
+    g.fingers.assign(std::size_t(hand.fingers),
+                     FingerShape{hand.finger_width_mm, hand.finger_height_mm});
+    g.safety_margin_mm = hand.safety_margin_mm;
     return g;
 }
 // A LIG at `pose` with a second one beside it, and the image the camera takes.
@@ -49,7 +52,7 @@ class GripTeacherTest : public QObject {
         const TaughtGrip t =
             teachGrip(image, cv::Mat(), cell().calib, lig.model, pt_rob, gripper());
         QVERIFY2(t.clearance.clear, t.clearance.reason.c_str());
-        QCOMPARE(t.grip.opening_mm, 17.5);
+        QCOMPARE(t.grip.opening_mm, cell().description.gripper.opening_mm);
         QVERIFY(t.grip.pt_rob.isApprox(pt_rob));
         const Eigen::Vector2d uv(t.instance.u, t.instance.v);
         const Location X_vis_obj = instanceObjectFrame(
@@ -59,8 +62,8 @@ class GripTeacherTest : public QObject {
             graspToolInBase(cell().calib.X_base_vis(), X_vis_obj, t.grip.gs);
         const double err = (X_base_tool.translation() - pt_rob.translation()).norm();
         // vis.loc is taken at the blob's C, run time at the model's origin: they differ by ~0.01
-        // px.
-        QVERIFY2(err < 0.01, qPrintable(QString::number(err)));
+        // px under even light, ~0.04 px (0.011 mm) under the sample cell's gradient and blur.
+        QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
     }
 
     void noPartUnderTheTool_isTheOperatorsError() {
