@@ -1,6 +1,7 @@
 #include "ConveyorRunJob.h"
 
 #include <future>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -10,6 +11,7 @@
 #include "RunPacer.h"
 #include "cell/PickingCell.h"
 #include "cell/SampleCell.h"
+#include "cellfile/SampleCellDescription.h"
 
 namespace visguide::ui {
 
@@ -18,19 +20,22 @@ namespace {
 // Thrown from the cell's callbacks to stop it: PickingCell::run has no cancel of its own.
 struct RunCancelled {};
 
-// The sample cell of `visguide run`, built once per process on a thread of its own: training
-// and teaching its three classes takes seconds, and every run after the first reuses it. A run
-// waits for it in short slices so that Cancel is honoured during the build too; a cancelled run
-// leaves the build going, for the next run.
-std::shared_future<std::shared_ptr<const SampleCell>> sampleCell() {
+// The cell of `visguide run` on `description`, built once per process and cell file on a thread
+// of its own: training and teaching its three classes takes seconds, and every run after the
+// first reuses it. A run waits for it in short slices so that Cancel is honoured during the
+// build too; a cancelled run leaves the build going, for the next run.
+std::shared_future<std::shared_ptr<const SampleCell>> sampleCell(
+    const CellDescription& description) {
     static std::mutex mutex;
-    static std::shared_future<std::shared_ptr<const SampleCell>> cell;
+    static std::map<std::string, std::shared_future<std::shared_ptr<const SampleCell>>>
+        cells;  // by source
     std::lock_guard<std::mutex> lock(mutex);
+    std::shared_future<std::shared_ptr<const SampleCell>>& cell = cells[description.source];
     if (!cell.valid())
-        cell =
-            std::async(std::launch::async, [] {
-                return std::make_shared<const SampleCell>(SampleCell::build({"COIN", "TE", "LIG"}));
-            }).share();
+        cell = std::async(std::launch::async, [description] {
+                   return std::make_shared<const SampleCell>(
+                       SampleCell::build(description, {"COIN", "TE", "LIG"}));
+               }).share();
     return cell;
 }
 
@@ -48,7 +53,9 @@ ConveyorRunJob::ConveyorRunJob(QObject* parent) : BackgroundJob(parent) {
 
 ConveyorRunJob::~ConveyorRunJob() { stop(); }
 
-void ConveyorRunJob::prepareCell() { (void)sampleCell(); }
+void ConveyorRunJob::prepareCell(const std::shared_ptr<const CellDescription>& cell) {
+    (void)sampleCell(cell ? *cell : sampleCellDescription());
+}
 
 void ConveyorRunJob::start(const ConveyorRunRequest& request) {
     if (isRunning()) return;
@@ -69,7 +76,8 @@ void ConveyorRunJob::start(const ConveyorRunRequest& request) {
             auto checkCancel = [&] {
                 if (cancel.load()) throw RunCancelled{};
             };
-            const auto building = sampleCell();
+            const auto building =
+                sampleCell(request.cell ? *request.cell : sampleCellDescription());
             if (building.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
                 post([this] { emit setupProgress(0, 0); });  // building the cell: no count yet
                 while (building.wait_for(std::chrono::milliseconds(20)) !=

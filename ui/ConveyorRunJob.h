@@ -48,9 +48,9 @@ class ConveyorRunJob : public BackgroundJob {
     // A bad setting is refused at once: outcome().error and finished(false), nothing started.
     void start(const visguide::ui::ConveyorRunRequest& request);
 
-    // Starts building the sample cell in the background if it is not built yet, so that the
-    // first run starts at once.
-    static void prepareCell();
+    // Starts building the cell of `cell` (null: the built-in sample cell) in the background if
+    // it is not built yet, so that the first run starts at once.
+    static void prepareCell(const std::shared_ptr<const CellDescription>& cell);
 
   signals:
     // The set-up before the first image: total 0 while the sample cell is built (first run only),

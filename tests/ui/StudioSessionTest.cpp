@@ -61,7 +61,8 @@ class StudioSessionTest : public QObject {
     }
 
     void jog_worldX_movesToolByStep() {
-        QVERIFY(s_->moveTo(Location::trans(450, 0, 200, 0, 180, 180)));
+        // 90 mm above the cell's table, in view and well inside the z stroke.
+        QVERIFY(s_->moveTo(Location::trans(450, 0, s_->scene().table_z + 90, 0, 180, 180)));
         QSignalSpy moved(s_.get(), &StudioSession::robotMoved);
         QSignalSpy clear(s_.get(), &StudioSession::clearGripChanged);
         const double x0 = s_->here().translation().x();
@@ -107,7 +108,8 @@ class StudioSessionTest : public QObject {
     void clearGrip_overThePartIsClearAndGivesGsm() {
         // The sample LIG lies at the image centre at 30 deg; the tool along it (roll 150).
         const Eigen::Vector2d c = s_->calibration().pixelToBase(s_->calibration().imageCentre());
-        QVERIFY(s_->moveTo(Location::trans(c.x(), c.y(), 112, 0, 180, 150)));
+        // The tool point 2 mm above the cell's table: at mid-thickness of the 3.5 mm strip.
+        QVERIFY(s_->moveTo(Location::trans(c.x(), c.y(), s_->scene().table_z + 2, 0, 180, 150)));
         const ClearGripState st = s_->clearGrip();
         QVERIFY2(st.clear, qPrintable(st.reason));
         QVERIFY(st.gs.has_value());

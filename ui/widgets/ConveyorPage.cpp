@@ -206,6 +206,7 @@ ConveyorRunRequest ConveyorPage::request() const {
     r.servo = ServoStructure(servo_->currentData().toInt());
     r.calib_error_mm = calibError_->value();
     r.pace = pace_->currentData().toDouble();
+    r.cell = cell_;
     return r;
 }
 
@@ -247,7 +248,7 @@ void ConveyorPage::showEvent(QShowEvent* e) {
     QWidget::showEvent(e);
     // The first run should start at once: the sample cell is built while the operator chooses
     // the settings.
-    ConveyorRunJob::prepareCell();
+    ConveyorRunJob::prepareCell(cell_);
 }
 
 void ConveyorPage::showFinished(bool ok) {
