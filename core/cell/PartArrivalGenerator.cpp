@@ -28,8 +28,7 @@ PartArrivalGenerator::PartArrivalGenerator(
     if (!(config.touching_share >= 0 && config.touching_share <= 1))
         throw std::invalid_argument("touching share must be in [0, 1], got " +
                                     std::to_string(config.touching_share));
-    if (!(config.belt_width_mm >= 0))
-        throw std::invalid_argument("belt width must be >= 0 mm");
+    if (!(config.belt_width_mm >= 0)) throw std::invalid_argument("belt width must be >= 0 mm");
     along_ = conveyor.direction();
     across_ = Eigen::Vector2d(along_.y(), -along_.x());  // +x for a belt along +y
     // Arrivals per minute become a mean spacing along the belt.
@@ -95,8 +94,8 @@ std::vector<PartArrival> PartArrivalGenerator::generate(
             const PartArrival& prev = out.back();
             const PartShape& prev_shape = *shapes_.at(prev.class_name);
             const Polygon2d& prev_outline = outlines.back();
-            const Eigen::Vector2d prev_C = polygon::placed({prev_shape.centroid()},
-                                                           prev.pose_at_zero)[0];
+            const Eigen::Vector2d prev_C =
+                polygon::placed({prev_shape.centroid()}, prev.pose_at_zero)[0];
             // A gap of a few micrometres still counts as touching for the camera, and keeps the
             // outlines from overlapping.
             const double want_gap = std::max(0.005, config_.touching_gap_max_mm * unit(rng));

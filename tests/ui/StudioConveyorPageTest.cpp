@@ -147,9 +147,10 @@ class StudioConveyorPageTest : public QObject {
         clock.restart();
         QTest::mouseClick(page()->cancelButton(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 3000);
-        qInfo("100000 parts: laying out shown after %lld ms, %d parts laid out, cancel honoured "
-              "in %lld ms",
-              shown, setup.last().at(0).toInt(), clock.elapsed());
+        qInfo(
+            "100000 parts: laying out shown after %lld ms, %d parts laid out, cancel honoured "
+            "in %lld ms",
+            shown, setup.last().at(0).toInt(), clock.elapsed());
         QVERIFY(page()->job()->outcome().cancelled);
         QVERIFY(page()->messageLabel()->text().startsWith("Cancelled"));
     }
@@ -238,12 +239,16 @@ class StudioConveyorPageTest : public QObject {
                 const int level = grey.constScanLine(c.y())[c.x()];
                 QVERIFY2(level > (darkest + brightest) / 2,
                          qPrintable(QStringLiteral("finger at %1, %2 on grey %3 (frame %4..%5)")
-                                        .arg(c.x()).arg(c.y()).arg(level).arg(darkest).arg(brightest)));
+                                        .arg(c.x())
+                                        .arg(c.y())
+                                        .arg(level)
+                                        .arg(darkest)
+                                        .arg(brightest)));
                 ++fingersOnBelt;
             }
         }
         QCOMPARE(fingersOnBelt, fingers);
-        QCOMPARE(crossed, blocked);       // every "no clear grip" drawn crossed out
+        QCOMPARE(crossed, blocked);  // every "no clear grip" drawn crossed out
         const auto last = frames.last().first().value<ConveyorFrame>();
         QCOMPARE(page()->cameraView()->overlay().instances.size(), last.overlay.instances.size());
 

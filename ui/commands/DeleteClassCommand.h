@@ -11,13 +11,13 @@ namespace visguide::ui {
 class StudioSession;
 
 class DeleteClassCommand : public QUndoCommand {
-public:
+  public:
     DeleteClassCommand(StudioSession* session, PartClassRecord record);
     void undo() override;
     void redo() override;
     QString className() const { return QString::fromStdString(record_.name); }
 
-private:
+  private:
     StudioSession* session_;
     PartClassRecord record_;
 };

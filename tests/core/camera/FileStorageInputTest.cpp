@@ -34,8 +34,8 @@ class FileStorageInputTest : public QObject {
         for (const QString& folder : {QString("data"), QString("aruco")})
             for (const QFileInfo& file :
                  QDir(kOpencvExamples + folder).entryInfoList({"*.yml"}, QDir::Files))
-                    QTest::newRow(qPrintable(folder + "/" + file.fileName()))
-                        << file.absoluteFilePath();
+                QTest::newRow(qPrintable(folder + "/" + file.fileName()))
+                    << file.absoluteFilePath();
     }
     void opencvSampleFiles_open() {
         QFETCH(QString, path);
