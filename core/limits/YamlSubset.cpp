@@ -202,18 +202,18 @@ class SubsetChecker {
             opener_pending_ = true;
             opener_key_ = std::string(key);
         } else {
-            value_(value);
+            checkValue(value);
         }
     }
 
     void sequenceItem(std::string_view value) {
         requireKind(Kind::Sequence);
         if (value.empty()) throw OutsideSubset{"a '- ' item has no value"};
-        value_(value);
+        checkValue(value);
     }
 
     // The value after "key: " or "- ": a scalar or the start of a flow sequence.
-    void value_(std::string_view value) {
+    void checkValue(std::string_view value) {
         if (value.front() == '{')
             throw OutsideSubset{"holds a flow map '{', which VisGuide does not read"};
         if (value.front() != '[') return requireScalar(value);

@@ -7,7 +7,6 @@
 #include <QString>
 #include <QStringList>
 #include <QtTest>
-
 #include <nlohmann/json.hpp>
 
 struct CliRun {
@@ -23,8 +22,11 @@ struct CliRun {
     }
 };
 
-inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms = 120000) {
+inline CliRun runProgram(
+    const QString& program, const QStringList& args, int timeout_ms = 120000,
+    const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
     QProcess p;
+    p.setProcessEnvironment(env);
     p.start(program, args);
     CliRun r;
     if (!p.waitForStarted(10000)) return r;
@@ -44,14 +46,15 @@ inline CliRun vg(const QStringList& args) { return runProgram(QStringLiteral(VIS
 inline QString samplesCell() { return QStringLiteral(VISGUIDE_SAMPLES_DIR) + "/cell"; }
 
 inline QString describe(const CliRun& r, const QStringList& args) {
-    return "visguide " + args.join(' ') + " -> exit " + QString::number(r.code) + "\nstdout: " +
-           QString::fromUtf8(r.out).left(2000) + "\nstderr: " + QString::fromUtf8(r.err).left(2000);
+    return "visguide " + args.join(' ') + " -> exit " + QString::number(r.code) +
+           "\nstdout: " + QString::fromUtf8(r.out).left(2000) +
+           "\nstderr: " + QString::fromUtf8(r.err).left(2000);
 }
 
-#define VG_OK(r, args)                                                   \
-    do {                                                                 \
-        r = vg(args);                                                    \
-        QVERIFY2(r.code == 0, qPrintable(describe(r, args)));            \
+#define VG_OK(r, args)                                        \
+    do {                                                      \
+        r = vg(args);                                         \
+        QVERIFY2(r.code == 0, qPrintable(describe(r, args))); \
     } while (0)
 
 // The value after `key ` on the first stdout line that starts with it.
@@ -75,8 +78,11 @@ struct GripRow {
     double x_off = 0, y_off = 0, rz_off = 0, z_off = 0;
     QString opening, finger_width, finger_height;
     QString gs() const {
-        return QString("%1,%2,%3,%4").arg(x_off, 0, 'g', 12).arg(y_off, 0, 'g', 12)
-            .arg(rz_off, 0, 'g', 12).arg(z_off, 0, 'g', 12);
+        return QString("%1,%2,%3,%4")
+            .arg(x_off, 0, 'g', 12)
+            .arg(y_off, 0, 'g', 12)
+            .arg(rz_off, 0, 'g', 12)
+            .arg(z_off, 0, 'g', 12);
     }
 };
 

@@ -22,22 +22,9 @@ namespace {
 
 // `visguide run` with TMPDIR set to `tmp`, so that the folder of frames it owns can be checked.
 CliRun runWithTmp(const QStringList& args, const QString& tmp) {
-    QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("TMPDIR", tmp);
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(VISGUIDE_CLI), QStringList{"run"} + args);
-    CliRun r;
-    if (!p.waitForStarted(10000)) return r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return runProgram(QStringLiteral(VISGUIDE_CLI), QStringList{"run"} + args, 300000, env);
 }
 
 // A port nothing listens on: one the system just gave and took back.
