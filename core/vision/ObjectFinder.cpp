@@ -6,12 +6,14 @@
 #include <map>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "vision/CandidateArbiter.h"
 #include "vision/CoarseSearch.h"
 #include "vision/MatchPose.h"
 #include "vision/ModelFootprint.h"
+#include "vision/NearSymmetry.h"
 #include "vision/PoseRefiner.h"
 
 namespace visguide {
@@ -94,6 +96,47 @@ void computeUnitGradient(Level& L, float threshold) {
 constexpr double kClaimRadius = 0.25;
 constexpr double kClaimAngleSteps = 2;
 
+// Tracked candidates this close (fraction of the model radius) are one part.
+constexpr double kSamePartRadius = 0.25;
+// Another orientation of the same part that tracks within this of the best one's score is kept
+// as an alternative for the full-resolution fit to decide: a near-symmetric part (a blade whose
+// ends differ a little less than the symmetry test needs to call it symmetric) scores about the
+// same either way round at the coarse levels, and taking the wrong end there puts every grip at
+// the other end (pca_test1: each blade found turned by 180 degrees, 0.86 in its own image).
+constexpr double kAlternativeScoreMargin = 0.05;
+
+double wrapAngle(double a, double modulus) {
+    a = std::fmod(a, modulus);
+    if (a < 0) a += modulus;
+    return a;
+}
+
+// The difference a - b of two angles (rad) modulo `modulus`, in [-modulus / 2, modulus / 2).
+double angleDifference(double a, double b, double modulus) {
+    return wrapAngle(a - b + 0.5 * modulus, modulus) - 0.5 * modulus;
+}
+
+// The candidate with only the poses (its own and its alternatives') that pass verification, the
+// best remaining one as its pose; none when no pose passes.
+std::optional<Candidate> verifiedPoses(const CandidateArbiter& arbiter, Candidate fd) {
+    std::vector<MatchPose> poses{fd.pose};
+    poses.insert(poses.end(), fd.alternatives.begin(), fd.alternatives.end());
+    fd.alternatives.clear();
+    bool has_pose = false;
+    for (const MatchPose& pose : poses) {
+        Candidate c = fd;
+        c.pose = pose;
+        if (!arbiter.verify(c)) continue;
+        if (has_pose)
+            fd.alternatives.push_back(pose);
+        else
+            fd.pose = pose;
+        has_pose = true;
+    }
+    if (!has_pose) return std::nullopt;
+    return fd;
+}
+
 }  // namespace
 
 struct ObjectFinder::Prepared {
@@ -105,6 +148,7 @@ struct ObjectFinder::Prepared {
     CoarseSearch coarse;
     std::vector<TrackPoints> track_points;  // per level
     ModelFootprint footprint;
+    std::vector<NearTurn> near_turns;  // tried for every candidate
 };
 
 ObjectFinder::ObjectFinder(FinderSettings settings) : settings_(settings) {
@@ -144,6 +188,7 @@ void ObjectFinder::addModel(const ShapeModel& model) {
     p->coarse = CoarseSearch(model, top, p->angle_step, nAngles, p->scales);
     for (int l = 0; l < model.levels(); ++l)
         p->track_points.push_back(trackPointsOf(model.level(l).points));
+    p->near_turns = nearSymmetricTurns(model);
     for (auto& m : models_)
         if (m->model.name() == model.name()) {
             m = std::move(p);
@@ -184,10 +229,51 @@ double scoreAt(const Level& L, int l, const TrackPoints& pts, const MatchPose& p
     return sum / static_cast<double>(n);
 }
 
-double wrapAngle(double a, double modulus) {
-    a = std::fmod(a, modulus);
-    if (a < 0) a += modulus;
-    return a;
+struct TrackLimits {
+    double radius;  // of the model at this level, px
+    bool round;
+    double scale_min, scale_max;
+};
+
+// Pattern search on scoreAt from `c`, first steps of `start_step` level-l pixels (and the angle
+// and scale that move the rim as far), halved until below half a pixel. `c.score` is the end's.
+void patternSearch(const Level& L, int l, const TrackPoints& pts, const TrackLimits& limits,
+                   double start_step, MatchPose& c) {
+    double stepPos = start_step * (1 << l), stepA = limits.round ? 0 : start_step / limits.radius,
+           stepS = start_step / limits.radius;
+    c.score = scoreAt(L, l, pts, c);
+    // The reverse of the last accepted move leads back to a pose that scored lower.
+    int lastD = -1, lastSgn = 0;
+    for (int it = 0; it < 40 && stepPos >= 0.49 * (1 << l); ++it) {
+        bool improved = false;
+        for (int d = 0; d < 4; ++d) {
+            for (int sgn : {-1, 1}) {
+                if (d == lastD && sgn == -lastSgn) continue;
+                if (d == 2 && limits.round) continue;
+                MatchPose q = c;
+                if (d == 0) q.u += sgn * stepPos;
+                if (d == 1) q.v += sgn * stepPos;
+                if (d == 2) q.theta += sgn * stepA;
+                if (d == 3) {
+                    q.s += sgn * stepS;
+                    if (q.s < limits.scale_min - 0.01 || q.s > limits.scale_max + 0.01) continue;
+                }
+                q.score = scoreAt(L, l, pts, q);
+                if (q.score > c.score + 1e-9) {
+                    c = q;
+                    improved = true;
+                    lastD = d;
+                    lastSgn = sgn;
+                }
+            }
+        }
+        if (!improved) {
+            lastD = -1;
+            stepPos *= 0.5;
+            stepA *= 0.5;
+            stepS *= 0.5;
+        }
+    }
 }
 
 }  // namespace
@@ -348,13 +434,16 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
             // angle) where a better one has converged onto a part is not tracked; it would reach
             // the same pose and be dropped as a duplicate below.
             std::vector<MatchPose> claimed;
+            std::vector<MatchPose> turned;  // tracked candidates turned by a near-symmetric turn
+            const TrackLimits track{r, round, settings_.scale_min, settings_.scale_max};
             const double modulus = M.angleModulusDeg() * CV_PI / 180;
+            const double same_angle = kClaimAngleSteps * P.angle_step;
             auto isClaimed = [&](const MatchPose& c) {
                 for (const auto& k : claimed) {
                     if (std::hypot(k.u - c.u, k.v - c.v) >= kClaimRadius * M.radius()) continue;
-                    const double da =
-                        wrapAngle(c.theta - k.theta + 0.5 * modulus, modulus) - 0.5 * modulus;
-                    if (round || std::fabs(da) <= kClaimAngleSteps * P.angle_step) return true;
+                    if (round ||
+                        std::fabs(angleDifference(c.theta, k.theta, modulus)) <= same_angle)
+                        return true;
                 }
                 return false;
             };
@@ -365,49 +454,30 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
                 }
                 // Below the top level the pose comes from the level above to within about half
                 // a pixel here: the search starts at half the top level's steps.
-                const double startStep = l == top ? 2.0 : 1.0;
-                double stepPos = startStep * (1 << l), stepA = round ? 0 : startStep / r,
-                       stepS = startStep / r;
-                c.score = scoreAt(L, l, pts, c);
-                // The reverse of the last accepted move leads back to a pose that scored lower.
-                int lastD = -1, lastSgn = 0;
-                for (int it = 0; it < 40 && stepPos >= 0.49 * (1 << l); ++it) {
-                    bool improved = false;
-                    for (int d = 0; d < 4; ++d) {
-                        for (int sgn : {-1, 1}) {
-                            if (d == lastD && sgn == -lastSgn) continue;
-                            MatchPose q = c;
-                            if (d == 0) q.u += sgn * stepPos;
-                            if (d == 1) q.v += sgn * stepPos;
-                            if (d == 2) {
-                                if (round) continue;
-                                q.theta += sgn * stepA;
-                            }
-                            if (d == 3) {
-                                q.s += sgn * stepS;
-                                if (q.s < settings_.scale_min - 0.01 ||
-                                    q.s > settings_.scale_max + 0.01)
-                                    continue;
-                            }
-                            q.score = scoreAt(L, l, pts, q);
-                            if (q.score > c.score + 1e-9) {
-                                c = q;
-                                improved = true;
-                                lastD = d;
-                                lastSgn = sgn;
-                            }
-                        }
+                const double start_step = l == top ? 2.0 : 1.0;
+                patternSearch(L, l, pts, track, start_step, c);
+                if (l != top || c.score < settings_.track_score_top) continue;
+                claimed.push_back(c);
+                // A turned pose that fits better is turned again: the coarse search may have
+                // put the right way round off along the part, where its turn lines up the
+                // features the two ways share, and turning that back lands on the part.
+                MatchPose from = c;
+                for (int round_trip = 0; round_trip < 2; ++round_trip) {
+                    MatchPose better = from;
+                    for (const NearTurn& near : P.near_turns) {
+                        MatchPose q = from;
+                        q.theta += near.turn;
+                        patternSearch(L, l, pts, track, start_step, q);
+                        if (q.score >= c.score - kAlternativeScoreMargin) turned.push_back(q);
+                        if (q.score > better.score) better = q;
                     }
-                    if (!improved) {
-                        lastD = -1;
-                        stepPos *= 0.5;
-                        stepA *= 0.5;
-                        stepS *= 0.5;
-                    }
+                    if (better.score <= from.score) break;
+                    from = better;
                 }
-                if (l == top && c.score >= settings_.track_score_top) claimed.push_back(c);
             }
-            // Drop weak candidates and duplicates that converged onto one part.
+            cands.insert(cands.end(), turned.begin(), turned.end());
+            // Drop weak candidates and duplicates that converged onto one part, keeping another
+            // orientation of it that scores nearly as well (kAlternativeScoreMargin).
             std::sort(cands.begin(), cands.end(),
                       [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
             std::vector<MatchPose> kept;
@@ -415,8 +485,12 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
                 if (c.score < (l == top ? settings_.track_score_top : settings_.track_score))
                     continue;
                 bool dup = false;
-                for (const auto& k : kept)
-                    dup = dup || std::hypot(k.u - c.u, k.v - c.v) < 0.25 * M.radius();
+                for (const auto& k : kept) {
+                    if (std::hypot(k.u - c.u, k.v - c.v) >= kSamePartRadius * M.radius()) continue;
+                    // Over the whole turn: a symmetric part's turns fit its edges differently.
+                    dup = dup || round || c.score < k.score - kAlternativeScoreMargin ||
+                          std::fabs(angleDifference(c.theta, k.theta, 2 * CV_PI)) <= same_angle;
+                }
                 if (!dup) kept.push_back(c);
             }
             cands = std::move(kept);
@@ -425,9 +499,22 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
             timing.track_ms += ms;
         }
 
-        for (const auto& c : cands)
-            found.push_back(
-                {&P.model, &P.footprint, c, 0.0, 0.0, static_cast<int>(result.per_class.size())});
+        for (const auto& c : cands) {  // best first: a part's alternatives follow its best pose
+            auto same = std::find_if(found.begin(), found.end(), [&](const Candidate& f) {
+                return f.model == &P.model &&
+                       std::hypot(f.pose.u - c.u, f.pose.v - c.v) < kSamePartRadius * M.radius();
+            });
+            if (same != found.end())
+                same->alternatives.push_back(c);
+            else
+                found.push_back({&P.model,
+                                 &P.footprint,
+                                 c,
+                                 {},
+                                 0.0,
+                                 0.0,
+                                 static_cast<int>(result.per_class.size())});
+        }
         result.per_class.push_back(timing);
     }
 
@@ -438,7 +525,7 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
                                    settings_.max_filled_holes);
     std::vector<Candidate> verified;
     for (const auto& fd : found)
-        if (arbiter.verify(fd)) verified.push_back(fd);
+        if (auto v = verifiedPoses(arbiter, fd)) verified.push_back(*v);
     verified = arbiter.suppress(std::move(verified));
     result.per_level_ms[1] += msSince(tv);
 
@@ -451,7 +538,11 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
     for (auto fd : verified) {
         const auto ti = Clock::now();
         rs.sign = static_cast<float>(fd.model->polarity() * seg.polarity);
-        const RefineResult r = PoseRefiner::refine(grey, *fd.model, fd.pose, rs);
+        RefineResult r = PoseRefiner::refine(grey, *fd.model, fd.pose, rs);
+        for (const MatchPose& alternative : fd.alternatives) {
+            RefineResult a = PoseRefiner::refine(grey, *fd.model, alternative, rs);
+            if (a.pose.score > r.pose.score) r = a;
+        }
         fd.pose = r.pose;
         fd.coverage = r.coverage;
         fd.ms = msSince(ti);

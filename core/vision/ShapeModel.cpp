@@ -287,6 +287,7 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
     roi &= ~inside;
     cv::Mat img = grey;
     const float minMag = static_cast<float>(std::max(4.0, 0.2 * m.edge_contrast_));
+    const float bright_over_dark = static_cast<float>(m.brightOverDark());
     for (int l = 0; l < nLevels; ++l) {
         if (l > 0) {
             cv::resize(img, img, cv::Size(img.cols / 2, img.rows / 2), 0, 0, cv::INTER_AREA);
@@ -300,9 +301,11 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
         for (const auto& e : edges) {
             cv::Point2f p = e.p;
             if (l == 0) {
-                // Re-locate with the run-time edge search so both carry the same bias.
+                // Re-locate with the run-time edge search (PoseRefiner's, clipped profiles
+                // included) so that both carry the same bias.
                 float t = 0, slope = 0;
-                if (!EdgeExtractor::searchAlong(grey, p, e.n, 1.0f, 1.0f, minMag, t, slope))
+                if (!EdgeExtractor::searchAlong(grey, p, e.n, 1.0f, 1.0f, minMag, t, slope,
+                                                bright_over_dark))
                     continue;
                 p += t * e.n;
             }

@@ -10,3 +10,5 @@ visguide_add_test(RealPhotoTest SOURCES RealPhotoTest.cpp LIBS visguide::vision 
 target_compile_definitions(RealPhotoTest PRIVATE VISGUIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 visguide_add_test(ShapeModelJsonTest SOURCES ShapeModelJsonTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json LABELS vision)
+visguide_add_test(NearSymmetryTest SOURCES NearSymmetryTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
+  LABELS vision)

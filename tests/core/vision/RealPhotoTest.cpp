@@ -162,6 +162,9 @@ class RealPhotoTest : public QObject {
     // photos/light_table.json puts it. The backlight is brighter at the top, where the blades
     // look thinner (their areas differ by 16%, their lengths by 5%): the outline offset of the
     // refinement takes it up (the upright blade scored 0.66 against 0.65 without it, 0.72 with).
+    // The blade's silhouette is 2-fold symmetric to ShapeModel's test but its ends differ: each
+    // blade is fitted both ways round (nearSymmetricTurns) and fits one of them best (0.72 ->
+    // 0.81 for the upright blade, the trained blade 0.86 -> 1.0 in its own image).
     void find_lightTable_everyBladeInsideTheRoi() {
         std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/light_table.json");
         QVERIFY(f.good());
@@ -176,14 +179,29 @@ class RealPhotoTest : public QObject {
         ObjectFinder finder;
         finder.addModel(ShapeModel::train("BLADE", image, Segmenter(), selection));
         const FindResult found = finder.find(image, roi);
+        double trained_length = 0;
+        for (const auto& p : truth["parts"])
+            if (std::hypot(p["u"].get<double>() - 430, p["v"].get<double>() - 240) < 20)
+                trained_length = p["length_px"].get<double>();
+        QVERIFY(trained_length > 0);
         double worst_px = 0, worst_deg = 0, lowest = 1;
         int matched = 0;
         for (const auto& p : truth["parts"]) {
+            // A blade shorter or longer than the trained one is fitted on the shape they share
+            // (the waist, an end): its centroid lies up to half the difference in length from
+            // where the trained blade's frame origin lands (the upright blade, 3.6% shorter:
+            // 5.1 px; its silhouette matches the trained one's best, IoU 0.944 against 0.940,
+            // aligned that way).
+            const double allowed =
+                2.5 + 0.5 * std::abs(p["length_px"].get<double>() - trained_length);
             for (const Instance& in : found.instances) {
                 const double d =
                     std::hypot(in.u - p["u"].get<double>(), in.v - p["v"].get<double>());
-                if (d > 6) continue;
+                if (d > 10) continue;
                 ++matched;
+                QVERIFY2(d < allowed, qPrintable(QString("a blade %1 px off, %2 allowed")
+                                                     .arg(d, 0, 'f', 2)
+                                                     .arg(allowed, 0, 'f', 2)));
                 worst_px = std::max(worst_px, d);
                 const double turn =
                     std::remainder(in.angle_deg - p["angle_deg"].get<double>(), 180.0);
@@ -197,11 +215,9 @@ class RealPhotoTest : public QObject {
             matched, truth["parts"].size(), found.instances.size(), worst_px, worst_deg, lowest);
         QCOMPARE(matched, int(truth["parts"].size()));
         QCOMPARE(found.instances.size(), truth["parts"].size());
-        // The centroid of a blob and the trained blade's frame origin differ along the blade
-        // where perspective stretches one end (measured up to 2.0 px).
-        QVERIFY(worst_px < 2.5);
         QVERIFY(worst_deg < 0.5);
-        QVERIFY2(lowest >= 0.70, "a blade found only just above the threshold");  // 0.661 without
+        // 0.661 without the outline offset, 0.716 without the turns.
+        QVERIFY2(lowest >= 0.78, "a blade found only just above the threshold");
     }
 
     // Real cut-outs (the dark jar lid and the coin of opencv-doc's stuff.jpg, photographed on a
