@@ -47,6 +47,65 @@ endif()
 # Where tests find the bundled sample cell and the data they generate.
 set(VISGUIDE_SAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/samples")
 
+# One precompiled header of the third-party headers most files include (OpenCV, Eigen,
+# nlohmann/json, the standard library; 2-4 s of parsing each, per file), compiled once and
+# reused by every core module, command line and test target: CI builds the tree twice on two
+# cores. No Qt and no project header in it: Qt's headers depend on macros that differ between
+# targets (QT_WIDGETS_LIB decides what QTEST_MAIN starts), and the project's change every day.
+# Every target that reuses it has the same compile flags (-fPIC included).
+option(VISGUIDE_PCH "Precompile the common third-party headers once for all targets" ON)
+if(VISGUIDE_PCH)
+  add_library(visguide_pch STATIC resources/pch/ThirdPartyPch.cpp)
+  set_target_properties(visguide_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(visguide_pch PRIVATE opencv_core opencv_imgproc Eigen3::Eigen
+                        nlohmann_json::nlohmann_json)
+  target_precompile_headers(visguide_pch PRIVATE
+    <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <sstream>
+    <stdexcept> <string> <vector>
+    <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Core> <nlohmann/json.hpp>)
+endif()
+# visguide_use_pch(TARGET [HOST]): TARGET compiles with the shared precompiled header (or that
+# of HOST, one of the test hosts below).
+function(visguide_use_pch target)
+  set(host visguide_pch)
+  if(ARGC GREATER 1)
+    set(host ${ARGV1})
+  endif()
+  if(VISGUIDE_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${host})
+  endif()
+endfunction()
+# The Qt Test executables add Qt Test to it, in one host per Qt flavour the tests link (Qt's
+# headers read QT_WIDGETS_LIB and QT_NETWORK_LIB): plain, with Qt Network (the server's tests),
+# with Qt Widgets (the Studio's). Test code compiles at -O1 (the engine under test keeps -O3):
+# the optimiser was a fifth of a test file's build time.
+set(VISGUIDE_TEST_OPTIMIZE $<$<CONFIG:Release>:-O1>)
+if(VISGUIDE_PCH AND VISGUIDE_BUILD_TESTS)
+  set(flavours core network)
+  if(VISGUIDE_BUILD_UI)
+    list(APPEND flavours widgets)
+  endif()
+  foreach(flavour ${flavours})
+    set(host visguide_test_pch_${flavour})
+    add_library(${host} STATIC resources/pch/ThirdPartyPch.cpp)
+    set_target_properties(${host} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(${host} PRIVATE ${VISGUIDE_TEST_OPTIMIZE})
+    target_link_libraries(${host} PRIVATE Qt5::Test Qt5::Core opencv_core opencv_imgproc
+                          Eigen3::Eigen nlohmann_json::nlohmann_json)
+    set(extra "")
+    if(flavour STREQUAL "network")
+      target_link_libraries(${host} PRIVATE Qt5::Network)
+    elseif(flavour STREQUAL "widgets")
+      target_link_libraries(${host} PRIVATE Qt5::Widgets)
+      set(extra <QtWidgets>)
+    endif()
+    target_precompile_headers(${host} PRIVATE <QtTest> ${extra}
+      <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <sstream>
+      <stdexcept> <string> <vector>
+      <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Core> <nlohmann/json.hpp>)
+  endforeach()
+endif()
+
 # visguide_add_core_module(NAME SOURCES... DEPENDS deps...)
 # One static library per core/ folder (ViSP style); DEPENDS states what it may use.
 function(visguide_add_core_module name)
@@ -56,6 +115,7 @@ function(visguide_add_core_module name)
   target_include_directories(visguide_${name} PUBLIC ${PROJECT_SOURCE_DIR}/core)
   target_link_libraries(visguide_${name} PUBLIC ${M_DEPENDS})
   set_target_properties(visguide_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  visguide_use_pch(visguide_${name})
 endfunction()
 
 # visguide_add_test(NAME SOURCES... LIBS libs... [LABELS labels])
@@ -71,6 +131,14 @@ function(visguide_add_test name)
   if(VISGUIDE_SANITIZE OR VISGUIDE_FUZZ)
     # A test that holds a time to a target skips that check (instrumented code runs 2-3x slower).
     target_compile_definitions(${name} PRIVATE VISGUIDE_SANITIZED=1)
+  endif()
+  target_compile_options(${name} PRIVATE ${VISGUIDE_TEST_OPTIMIZE})
+  if("visguide_ui" IN_LIST T_LIBS)
+    visguide_use_pch(${name} visguide_test_pch_widgets)
+  elseif("visguide_server" IN_LIST T_LIBS)
+    visguide_use_pch(${name} visguide_test_pch_network)
+  else()
+    visguide_use_pch(${name} visguide_test_pch_core)
   endif()
   add_test(NAME ${name} COMMAND ${name})
   # Qt Test's own watchdog (300 s per test function by default) would end a long data-driven

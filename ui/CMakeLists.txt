@@ -15,4 +15,11 @@ if(VISGUIDE_UI_SOURCES)
       target_link_libraries(visguide_ui PUBLIC visguide::${module})
     endif()
   endforeach()
+  # Its own precompiled header (the shared one holds no Qt): the Qt Widgets module and the
+  # third-party headers of the shared one, for the Studio's ~40 files.
+  if(VISGUIDE_PCH)
+    target_precompile_headers(visguide_ui PRIVATE <QtWidgets> <algorithm> <cmath> <functional>
+      <map> <memory> <optional> <string> <vector> <opencv2/core.hpp> <opencv2/imgproc.hpp>
+      <nlohmann/json.hpp>)
+  endif()
 endif()

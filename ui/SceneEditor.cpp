@@ -11,8 +11,6 @@
 namespace visguide::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("SceneEditor", text); }
-
 const ScenePart* findPart(const std::vector<ScenePart>& parts, int id) {
     for (const ScenePart& p : parts)
         if (p.id == id) return &p;

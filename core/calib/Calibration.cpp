@@ -28,14 +28,6 @@ Eigen::Vector2d applyH(const Eigen::Matrix3d& H, const Eigen::Vector2d& p, const
     return q.hnormalized();
 }
 
-// OpenCV's messages span lines; ours are one line.
-std::string oneLine(std::string text) {
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!text.empty() && text.back() == ' ') text.pop_back();
-    return text;
-}
-
 // d(H p)/dp of the projective map, the local linear part at p.
 Eigen::Matrix2d jacobianOf(const Eigen::Matrix3d& H, const Eigen::Vector2d& p) {
     const Eigen::Vector3d q = H * p.homogeneous();

@@ -142,7 +142,6 @@ SampleCell SampleCell::build(const CellDescription& description,
                                      cell.camera.width, cell.camera.height, "conveyor");
 
     const SceneRenderer renderer(cell.camera, cell.render);
-    const Location X_base_vis = cell.calib.X_base_vis();
     for (const std::string& name : class_names) {
         TaughtClass tc;
         tc.name = name;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "grasp/GripChoice.h"
+#include "vision/BeltRegion.h"
 
 namespace visguide {
 namespace {
@@ -106,9 +107,13 @@ void PickPlanner::setBeltReference(const cv::Mat& empty_belt) {
         segmenter_.setReference(empty_belt);
 }
 
-PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& roi, ReachCheck reach) const {
+PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& configured_roi,
+                           ReachCheck reach) const {
     const auto t0 = std::chrono::steady_clock::now();
     PickPlan out;
+    // One region for the segmentation, the finder and the clear-grip test: a finger beyond a
+    // table found without a configured region is out of view, as beyond a configured one.
+    const cv::Mat roi = beltRegionOr(configured_roi, toGrey8(image, "PickPlanner::plan"));
     out.segmentation = segmenter_.segment(image, roi);
     out.find = finder_.find(image, roi);
     const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),

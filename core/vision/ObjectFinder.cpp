@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "vision/BeltRegion.h"
 #include "vision/CandidateArbiter.h"
 #include "vision/CoarseSearch.h"
 #include "vision/MatchPose.h"
@@ -280,7 +281,7 @@ void patternSearch(const Level& L, int l, const TrackPoints& pts, const TrackLim
 
 FindResult ObjectFinder::find(const cv::Mat& image) const { return find(image, cv::Mat()); }
 
-FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) const {
+FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
     const auto t0 = Clock::now();
     FindResult result;
     const cv::Mat grey = toGrey8(image, "ObjectFinder::find");
@@ -288,10 +289,11 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roiMask) cons
         throw std::invalid_argument("ObjectFinder::find: image of " + std::to_string(grey.cols) +
                                     "x" + std::to_string(grey.rows) +
                                     " px is too small (min 16x16)");
-    if (!roiMask.empty() && (roiMask.type() != CV_8UC1 || roiMask.size() != grey.size()))
+    if (!roi.empty() && (roi.type() != CV_8UC1 || roi.size() != grey.size()))
         throw std::invalid_argument(
             "ObjectFinder::find: the region of interest must be an 8-bit "
             "mask of the image's size");
+    const cv::Mat roiMask = beltRegionOr(roi, grey);
     int maxLevel = 1;
     for (const auto& m : models_) maxLevel = std::max(maxLevel, m->top);
     // The level images live on per thread: rebuilt in place, their buffers (about 6 MB at

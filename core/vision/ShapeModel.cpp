@@ -9,6 +9,7 @@
 
 #include "limits/InputLimits.h"
 #include "limits/TextInput.h"
+#include "vision/BeltRegion.h"
 #include "vision/BlobAnalyzer.h"
 #include "vision/EdgeExtractor.h"
 
@@ -171,9 +172,11 @@ double ownPartContrast(const Segmentation& seg, const cv::Mat& labels, const Blo
 }  // namespace
 
 ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
-                             const Segmenter& segmenter, const TrainingSelection& selection) {
+                             const Segmenter& segmenter, const TrainingSelection& requested) {
     if (name.empty()) throw std::invalid_argument("ShapeModel::train: the part class needs a name");
     const cv::Mat grey = toGrey8(image, "ShapeModel::train");
+    TrainingSelection selection = requested;
+    selection.roi = beltRegionOr(requested.roi, grey);
     const cv::Rect whole(0, 0, grey.cols, grey.rows);
     if (selection.has_rect &&
         (selection.rect.empty() || (selection.rect & whole) != selection.rect))

@@ -186,8 +186,15 @@ class CalibratedImageTest : public QObject {
     // table's dark frame and the room in view (opencv-doc's pca_test1.jpg). `train` fitted the
     // belt model to the whole image, where the dark surroundings outweigh the table, and found
     // no part under the operator's pixel. With the table as the calibration's region of
-    // interest, training and locating look inside it only.
+    // interest, training and locating look inside it only; without one, the table is found by
+    // itself (vision/BeltRegion).
+    void lightTable_trainsAndLocatesInsideTheCalibrationRoi_data() {
+        QTest::addColumn<QString>("roi");
+        QTest::newRow("the table as the calibration's region") << "112,6,546,546";
+        QTest::newRow("no region: the table found by itself") << "";
+    }
     void lightTable_trainsAndLocatesInsideTheCalibrationRoi() {
+        QFETCH(QString, roi);
         const QString photo = "/usr/share/doc/opencv-doc/examples/data/pca_test1.jpg";
         if (!QFile::exists(photo)) QSKIP("opencv-doc is not installed");
         const QString pairs = p("table_pairs.csv");
@@ -195,10 +202,11 @@ class CalibratedImageTest : public QObject {
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("u,v,x,y\n0,0,0,0\n800,0,400,0\n0,600,0,-300\n800,600,400,-300\n");
         f.close();
-        const QString cal = p("table.yml"), db = p("table.db");
+        const QString cal = p("table" + QString::number(roi.size()) + ".yml"),
+                      db = p("table" + QString::number(roi.size()) + ".db");
         CliRun r;
-        QStringList a{"calibrate",    "--pairs", pairs,   "--out",        cal,
-                      "--image-size", "800,600", "--roi", "112,6,546,546"};
+        QStringList a{"calibrate", "--pairs", pairs, "--out", cal, "--image-size", "800,600"};
+        if (!roi.isEmpty()) a << "--roi" << roi;
         VG_OK(r, a);
         a = QStringList{"train", "--db",    db,  "--name", "BLADE",  "--image",
                         photo,   "--calib", cal, "--at",   "430,240"};

@@ -12,3 +12,6 @@ visguide_add_test(ShapeModelJsonTest SOURCES ShapeModelJsonTest.cpp LIBS visguid
   nlohmann_json::nlohmann_json LABELS vision)
 visguide_add_test(NearSymmetryTest SOURCES NearSymmetryTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
   LABELS vision)
+visguide_add_test(BeltRegionTest SOURCES BeltRegionTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
+  nlohmann_json::nlohmann_json LABELS vision)
+target_compile_definitions(BeltRegionTest PRIVATE VISGUIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
