@@ -117,6 +117,9 @@ nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv
     doc["belt_clipped_fraction"] = rounded(plan.segmentation.belt_clipped_fraction, 4);
     // The segmenter doubted its belt model (the image is probably mostly part): no grip is clear.
     doc["belt_doubtful"] = plan.segmentation.belt_doubtful;
+    // No region of interest configured, and the view showed a table and its surroundings: the
+    // table was searched alone (a finger beyond it is out of view).
+    doc["belt_region_found"] = plan.belt_region_found;
     doc["instances"] = nlohmann::json::array();
     for (const InstancePlan& ip : plan.instances) doc["instances"].push_back(instanceJson(ip));
     return doc;

@@ -61,6 +61,9 @@ struct PickPlan {
     std::vector<InstancePlan> instances;
     FindResult find;
     Segmentation segmentation;
+    // No region of interest was configured, and the view showed a table and what lies beyond
+    // it: everything above was worked out inside the table (vision/BeltRegion).
+    bool belt_region_found = false;
     double total_ms = 0;
 };
 

@@ -219,6 +219,7 @@ class CalibratedImageTest : public QObject {
         const nlohmann::json doc = nlohmann::json::parse(r.out.toStdString());
         // Six blades lie on the table (RealPhotoTest checks where).
         QVERIFY2(doc["instances"].size() == 6, r.out.constData());
+        QCOMPARE(doc["belt_region_found"].get<bool>(), roi.isEmpty());
         bool trained_found = false;
         for (const nlohmann::json& i : doc["instances"])
             trained_found |=
