@@ -19,6 +19,7 @@
 #include "grasp/GraspFrames.h"
 #include "picking/PickPlanner.h"
 #include "store/ModelDatabase.h"
+#include "vision/BeltRegion.h"
 #include "vision/BlobAnalyzer.h"
 #include "vision/Segmenter.h"
 #include "vision/ShapeModel.h"
@@ -182,7 +183,8 @@ void StudioSession::planRealFrame() {
         const cv::Mat roi = camera_images_->roiMask(real_grey_.size());
         const std::vector<PartClassRecord> classes = db_->loadAll();
         if (classes.empty()) {  // nothing to locate: the segmentation still shows
-            const Segmentation seg = Segmenter().segment(real_grey_, roi);
+            // In the region training and locating will use (a table found by itself included).
+            const Segmentation seg = Segmenter().segment(real_grey_, beltRegionOr(roi, real_grey_));
             mask_ = seg.mask;
             normalized_ = seg.normalized;
             return;
