@@ -20,12 +20,10 @@ constexpr double kMinPartShare = 0.02;
 // `region` (CV_8U 0/255) with its holes filled: the components of its complement that do not
 // touch the image border.
 cv::Mat withHolesFilled(const cv::Mat& region) {
-    cv::Mat outside = region.clone();
     cv::Mat padded;
-    cv::copyMakeBorder(outside, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::copyMakeBorder(region, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128));  // the complement open to the border
-    cv::Mat filled = padded(cv::Rect(1, 1, region.cols, region.rows)) != 128;
-    return filled;
+    return padded(cv::Rect(1, 1, region.cols, region.rows)) != 128;
 }
 
 // The largest 4-connected component of `cls` (CV_8U 0/255), or an empty Mat.
