@@ -54,15 +54,16 @@ set(VISGUIDE_SAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/samples")
 # targets (QT_WIDGETS_LIB decides what QTEST_MAIN starts), and the project's change every day.
 # Every target that reuses it has the same compile flags (-fPIC included).
 option(VISGUIDE_PCH "Precompile the common third-party headers once for all targets" ON)
+set(VISGUIDE_PCH_HEADERS
+  <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <sstream>
+  <stdexcept> <string> <vector>
+  <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Core> <nlohmann/json.hpp>)
 if(VISGUIDE_PCH)
   add_library(visguide_pch STATIC resources/pch/ThirdPartyPch.cpp)
   set_target_properties(visguide_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(visguide_pch PRIVATE opencv_core opencv_imgproc Eigen3::Eigen
                         nlohmann_json::nlohmann_json)
-  target_precompile_headers(visguide_pch PRIVATE
-    <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <sstream>
-    <stdexcept> <string> <vector>
-    <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Core> <nlohmann/json.hpp>)
+  target_precompile_headers(visguide_pch PRIVATE ${VISGUIDE_PCH_HEADERS})
 endif()
 # visguide_use_pch(TARGET [HOST]): TARGET compiles with the shared precompiled header (or that
 # of HOST, one of the test hosts below).
@@ -99,10 +100,7 @@ if(VISGUIDE_PCH AND VISGUIDE_BUILD_TESTS)
       target_link_libraries(${host} PRIVATE Qt5::Widgets)
       set(extra <QtWidgets>)
     endif()
-    target_precompile_headers(${host} PRIVATE <QtTest> ${extra}
-      <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <sstream>
-      <stdexcept> <string> <vector>
-      <opencv2/core.hpp> <opencv2/imgproc.hpp> <Eigen/Core> <nlohmann/json.hpp>)
+    target_precompile_headers(${host} PRIVATE <QtTest> ${extra} ${VISGUIDE_PCH_HEADERS})
   endforeach()
 endif()
 

@@ -18,8 +18,6 @@ if(VISGUIDE_UI_SOURCES)
   # Its own precompiled header (the shared one holds no Qt): the Qt Widgets module and the
   # third-party headers of the shared one, for the Studio's ~40 files.
   if(VISGUIDE_PCH)
-    target_precompile_headers(visguide_ui PRIVATE <QtWidgets> <algorithm> <cmath> <functional>
-      <map> <memory> <optional> <string> <vector> <opencv2/core.hpp> <opencv2/imgproc.hpp>
-      <nlohmann/json.hpp>)
+    target_precompile_headers(visguide_ui PRIVATE <QtWidgets> ${VISGUIDE_PCH_HEADERS})
   endif()
 endif()

@@ -113,10 +113,11 @@ PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& configured_roi,
     PickPlan out;
     // One region for the segmentation, the finder and the clear-grip test: a finger beyond a
     // table found without a configured region is out of view, as beyond a configured one.
-    const cv::Mat roi = beltRegionOr(configured_roi, toGrey8(image, "PickPlanner::plan"));
+    const cv::Mat grey = toGrey8(image, "PickPlanner::plan");  // converted once for all three
+    const cv::Mat roi = beltRegionOr(configured_roi, grey);
     out.belt_region_found = configured_roi.empty() && !roi.empty();
-    out.segmentation = segmenter_.segment(image, roi);
-    out.find = finder_.find(image, roi);
+    out.segmentation = segmenter_.segment(grey, roi);
+    out.find = finder_.find(grey, roi);
     const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),
                                      settings_.tolerance);
     for (const Instance& instance : out.find.instances)

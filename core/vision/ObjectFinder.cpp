@@ -277,6 +277,30 @@ void patternSearch(const Level& L, int l, const TrackPoints& pts, const TrackLim
     }
 }
 
+// `c` turned by each near-symmetric turn and tracked at level l: those that score within
+// kAlternativeScoreMargin of c. A turned pose that fits better is turned again: the coarse search
+// may have put the right way round off along the part, where its turn lines up the features the
+// two ways share, and turning that back lands on the part.
+std::vector<MatchPose> turnedAlternatives(const Level& L, int l, const TrackPoints& pts,
+                                          const TrackLimits& limits, double start_step,
+                                          const std::vector<NearTurn>& turns, const MatchPose& c) {
+    std::vector<MatchPose> out;
+    MatchPose from = c;
+    for (int round_trip = 0; round_trip < 2; ++round_trip) {
+        MatchPose better = from;
+        for (const NearTurn& near : turns) {
+            MatchPose q = from;
+            q.theta += near.turn;
+            patternSearch(L, l, pts, limits, start_step, q);
+            if (q.score >= c.score - kAlternativeScoreMargin) out.push_back(q);
+            if (q.score > better.score) better = q;
+        }
+        if (better.score <= from.score) break;
+        from = better;
+    }
+    return out;
+}
+
 }  // namespace
 
 FindResult ObjectFinder::find(const cv::Mat& image) const { return find(image, cv::Mat()); }
@@ -460,22 +484,9 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
                 patternSearch(L, l, pts, track, start_step, c);
                 if (l != top || c.score < settings_.track_score_top) continue;
                 claimed.push_back(c);
-                // A turned pose that fits better is turned again: the coarse search may have
-                // put the right way round off along the part, where its turn lines up the
-                // features the two ways share, and turning that back lands on the part.
-                MatchPose from = c;
-                for (int round_trip = 0; round_trip < 2; ++round_trip) {
-                    MatchPose better = from;
-                    for (const NearTurn& near : P.near_turns) {
-                        MatchPose q = from;
-                        q.theta += near.turn;
-                        patternSearch(L, l, pts, track, start_step, q);
-                        if (q.score >= c.score - kAlternativeScoreMargin) turned.push_back(q);
-                        if (q.score > better.score) better = q;
-                    }
-                    if (better.score <= from.score) break;
-                    from = better;
-                }
+                for (const MatchPose& q :
+                     turnedAlternatives(L, l, pts, track, start_step, P.near_turns, c))
+                    turned.push_back(q);
             }
             cands.insert(cands.end(), turned.begin(), turned.end());
             // Drop weak candidates and duplicates that converged onto one part, keeping another
