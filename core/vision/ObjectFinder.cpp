@@ -12,6 +12,7 @@
 #include "vision/BeltRegion.h"
 #include "vision/CandidateArbiter.h"
 #include "vision/CoarseSearch.h"
+#include "vision/EdgeSharpness.h"
 #include "vision/MatchPose.h"
 #include "vision/ModelFootprint.h"
 #include "vision/NearSymmetry.h"
@@ -51,15 +52,17 @@ TrackPoints trackPointsOf(const std::vector<ModelPoint>& pts) {
     return t;
 }
 
-// The unit gradient direction of L.grey into L.grad (CV_32FC2), zero where the gradient
-// magnitude is below `threshold` grey levels per pixel.
-void computeUnitGradient(Level& L, float threshold) {
-    // 16-bit Sobel (the float one scaled by 1/8 gave the same directions, slower); one pass
-    // for the threshold and the normalisation.
-    const cv::Mat& gx = L.gx;
-    const cv::Mat& gy = L.gy;
+// 16-bit Sobel (the float one scaled by 1/8 gave the same directions, slower).
+void computeSobel(Level& L) {
     cv::Sobel(L.grey, L.gx, CV_16S, 1, 0, 3);
     cv::Sobel(L.grey, L.gy, CV_16S, 0, 1, 3);
+}
+
+// The unit gradient direction of L's Sobel into L.grad (CV_32FC2), zero where the gradient
+// magnitude is below `threshold` grey levels per pixel; one pass for both.
+void computeUnitGradient(Level& L, float threshold) {
+    const cv::Mat& gx = L.gx;
+    const cv::Mat& gy = L.gy;
     const float minSquared = 64.0f * threshold * threshold;
     L.grad.create(L.grey.size(), CV_32FC2);
     for (int y = 0; y < L.grey.rows; ++y) {
@@ -363,14 +366,18 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
         result.total_ms = result.prepare_ms;
         return result;
     }
-    const float gradThr = static_cast<float>(std::max(3.0, 0.15 * contrast));
     // Level 0 is searched only for parts too small for a pyramid (radius < 2 x
     // min_top_radius_px, as in small real photographs); its gradient costs a full-size pass.
     int lowest = 1;
     for (const auto& m : models_) lowest = std::min(lowest, m->top);
+    const auto ts = Clock::now();
+    for (size_t l = static_cast<size_t>(lowest); l < nLevels; ++l) computeSobel(levels[l]);
+    const EdgeThresholds edge = edgeThresholds(
+        contrast, weakEdgeSlope(levels[1].grey, levels[1].gx, levels[1].gy, seg.mask));
+    result.per_level_ms[1] += msSince(ts);
     for (size_t l = static_cast<size_t>(lowest); l < nLevels; ++l) {
         const auto tl = Clock::now();
-        computeUnitGradient(levels[l], gradThr);
+        computeUnitGradient(levels[l], l == 1 ? edge.level1 : edge.other_levels);
         if (!roiMask.empty()) levels[l].grad.setTo(0, roiAt(static_cast<int>(l)) == 0);
         result.per_level_ms[l] += msSince(tl);
     }
@@ -546,7 +553,7 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
     RefineSettings rs;
     rs.scale_min = std::min(settings_.scale_min, settings_.refine_scale_min);
     rs.scale_max = std::max(settings_.scale_max, settings_.refine_scale_max);
-    rs.min_slope = static_cast<float>(std::max(2.0, 0.1 * contrast));
+    rs.min_slope = edge.refine;
     std::vector<Candidate> refined;
     for (auto fd : verified) {
         const auto ti = Clock::now();

@@ -15,3 +15,5 @@ visguide_add_test(NearSymmetryTest SOURCES NearSymmetryTest.cpp LIBS visguide::v
 visguide_add_test(BeltRegionTest SOURCES BeltRegionTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json LABELS vision)
 target_compile_definitions(BeltRegionTest PRIVATE VISGUIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+visguide_add_test(EdgeSharpnessTest SOURCES EdgeSharpnessTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
+  LABELS vision)

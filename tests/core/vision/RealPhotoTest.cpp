@@ -68,6 +68,67 @@ struct Laid {
     double angle_deg, scale;
 };
 
+// A backlit photograph of six identical dark blades on a light table (opencv-doc's
+// pca_test1.jpg), the table's dark frame and the room in view: the table is the region of
+// interest, and a finder holds the blade trained at (430, 240).
+struct LightTable {
+    nlohmann::json truth;
+    cv::Mat image, roi;
+    ObjectFinder finder;
+    double trained_length = 0;  // px, of the trained blade (blob analysis)
+};
+
+LightTable lightTable() {
+    LightTable t;
+    std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/light_table.json");
+    t.truth = nlohmann::json::parse(f);
+    t.image = readGrey(t.truth["image"].get<std::string>());
+    if (t.image.empty()) return t;
+    const auto& r = t.truth["roi"];
+    t.roi = cv::Mat::zeros(t.image.size(), CV_8U);
+    t.roi(cv::Rect(r[0], r[1], r[2], r[3])) = 255;
+    TrainingSelection selection = at(430, 240);
+    selection.roi = t.roi;
+    t.finder.addModel(ShapeModel::train("BLADE", t.image, Segmenter(), selection));
+    for (const auto& p : t.truth["parts"])
+        if (std::hypot(p["u"].get<double>() - 430, p["v"].get<double>() - 240) < 20)
+            t.trained_length = p["length_px"].get<double>();
+    return t;
+}
+
+struct BladeMatch {
+    int matched = 0;           // blades of the truth with a report within 10 px
+    int beyond_allowance = 0;  // of those reports, farther from the blade than it allows
+    double worst_px = 0, worst_deg = 0, lowest_score = 1;
+};
+
+// The reports of `found` against the blob analysis of the truth file.
+BladeMatch matchBlades(const LightTable& table, const FindResult& found) {
+    BladeMatch m;
+    for (const auto& p : table.truth["parts"]) {
+        // A blade shorter or longer than the trained one is fitted on the shape they share (the
+        // waist, an end): its centroid lies up to half the difference in length from where the
+        // trained blade's frame origin lands (the upright blade, 3.6% shorter: 5.1 px; its
+        // silhouette matches the trained one's best, IoU 0.944 against 0.940, aligned that way).
+        const double allowed =
+            2.5 + 0.5 * std::abs(p["length_px"].get<double>() - table.trained_length);
+        for (const Instance& in : found.instances) {
+            const double d = std::hypot(in.u - p["u"].get<double>(), in.v - p["v"].get<double>());
+            if (d > 10) continue;
+            ++m.matched;
+            if (d >= allowed) {
+                qWarning("a blade %.2f px off, %.2f allowed", d, allowed);
+                ++m.beyond_allowance;
+            }
+            m.worst_px = std::max(m.worst_px, d);
+            const double turn = std::remainder(in.angle_deg - p["angle_deg"].get<double>(), 180.0);
+            m.worst_deg = std::max(m.worst_deg, std::abs(turn));
+            m.lowest_score = std::min(m.lowest_score, in.score);
+        }
+    }
+    return m;
+}
+
 }  // namespace
 
 class RealPhotoTest : public QObject {
@@ -166,58 +227,56 @@ class RealPhotoTest : public QObject {
     // blade is fitted both ways round (nearSymmetricTurns) and fits one of them best (0.72 ->
     // 0.81 for the upright blade, the trained blade 0.86 -> 1.0 in its own image).
     void find_lightTable_everyBladeInsideTheRoi() {
-        std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/light_table.json");
-        QVERIFY(f.good());
-        const nlohmann::json truth = nlohmann::json::parse(f);
-        const cv::Mat image = readGrey(truth["image"].get<std::string>());
-        if (image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
-        const auto& r = truth["roi"];
-        cv::Mat roi = cv::Mat::zeros(image.size(), CV_8U);
-        roi(cv::Rect(r[0], r[1], r[2], r[3])) = 255;
-        TrainingSelection selection = at(430, 240);
-        selection.roi = roi;
-        ObjectFinder finder;
-        finder.addModel(ShapeModel::train("BLADE", image, Segmenter(), selection));
-        const FindResult found = finder.find(image, roi);
-        double trained_length = 0;
-        for (const auto& p : truth["parts"])
-            if (std::hypot(p["u"].get<double>() - 430, p["v"].get<double>() - 240) < 20)
-                trained_length = p["length_px"].get<double>();
-        QVERIFY(trained_length > 0);
-        double worst_px = 0, worst_deg = 0, lowest = 1;
-        int matched = 0;
-        for (const auto& p : truth["parts"]) {
-            // A blade shorter or longer than the trained one is fitted on the shape they share
-            // (the waist, an end): its centroid lies up to half the difference in length from
-            // where the trained blade's frame origin lands (the upright blade, 3.6% shorter:
-            // 5.1 px; its silhouette matches the trained one's best, IoU 0.944 against 0.940,
-            // aligned that way).
-            const double allowed =
-                2.5 + 0.5 * std::abs(p["length_px"].get<double>() - trained_length);
-            for (const Instance& in : found.instances) {
-                const double d =
-                    std::hypot(in.u - p["u"].get<double>(), in.v - p["v"].get<double>());
-                if (d > 10) continue;
-                ++matched;
-                QVERIFY2(d < allowed, qPrintable(QString("a blade %1 px off, %2 allowed")
-                                                     .arg(d, 0, 'f', 2)
-                                                     .arg(allowed, 0, 'f', 2)));
-                worst_px = std::max(worst_px, d);
-                const double turn =
-                    std::remainder(in.angle_deg - p["angle_deg"].get<double>(), 180.0);
-                worst_deg = std::max(worst_deg, std::abs(turn));
-                lowest = std::min(lowest, in.score);
-            }
-        }
+        const LightTable table = lightTable();
+        if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
+        const FindResult found = table.finder.find(table.image, table.roi);
+        const BladeMatch m = matchBlades(table, found);
         qInfo(
             "light table: %d of %zu blades found, %zu reports, worst %.2f px and %.2f deg off the "
             "blob analysis, lowest score %.3f",
-            matched, truth["parts"].size(), found.instances.size(), worst_px, worst_deg, lowest);
-        QCOMPARE(matched, int(truth["parts"].size()));
-        QCOMPARE(found.instances.size(), truth["parts"].size());
-        QVERIFY(worst_deg < 0.5);
+            m.matched, table.truth["parts"].size(), found.instances.size(), m.worst_px, m.worst_deg,
+            m.lowest_score);
+        QCOMPARE(m.matched, int(table.truth["parts"].size()));
+        QCOMPARE(found.instances.size(), table.truth["parts"].size());
+        QCOMPARE(m.beyond_allowance, 0);
+        QVERIFY(m.worst_deg < 0.5);
         // 0.661 without the outline offset, 0.716 without the turns.
-        QVERIFY2(lowest >= 0.78, "a blade found only just above the threshold");
+        QVERIFY2(m.lowest_score >= 0.78, "a blade found only just above the threshold");
+    }
+
+    // The light table photographed out of focus or while moving: trained on the sharp photograph,
+    // every blade is still found in the blurred one. The edge thresholds follow the parts' blurred
+    // edges down (vision/EdgeSharpness); at their shares of the contrast the 11 px blurs across
+    // the blades erased their long sides (1 of 6 found with the vertical blur, 5 of 6 with the
+    // others).
+    void find_blurredLightTable_everyBladeFound_data() {
+        QTest::addColumn<double>("sigma");
+        QTest::addColumn<int>("motion_w");
+        QTest::addColumn<int>("motion_h");
+        QTest::newRow("defocus, sigma 3 px") << 3.0 << 1 << 1;
+        QTest::newRow("motion 11 px across the blades") << 0.0 << 1 << 11;
+        QTest::newRow("motion 11 px along them") << 0.0 << 11 << 1;
+    }
+    void find_blurredLightTable_everyBladeFound() {
+        QFETCH(double, sigma);
+        QFETCH(int, motion_w);
+        QFETCH(int, motion_h);
+        const LightTable table = lightTable();
+        if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
+        cv::Mat blurred;
+        if (sigma > 0)
+            cv::GaussianBlur(table.image, blurred, {0, 0}, sigma);
+        else
+            cv::blur(table.image, blurred, {motion_w, motion_h});
+        const FindResult found = table.finder.find(blurred, table.roi);
+        const BladeMatch m = matchBlades(table, found);
+        qInfo("%d of %zu blades found, %zu reports, worst %.2f px off, lowest score %.3f",
+              m.matched, table.truth["parts"].size(), found.instances.size(), m.worst_px,
+              m.lowest_score);
+        QCOMPARE(m.matched, int(table.truth["parts"].size()));
+        QCOMPARE(found.instances.size(), table.truth["parts"].size());
+        QCOMPARE(m.beyond_allowance, 0);
+        QVERIFY(m.worst_deg < 1.0);
     }
 
     // Real cut-outs (the dark jar lid and the coin of opencv-doc's stuff.jpg, photographed on a
