@@ -68,10 +68,12 @@ double solidity(const cv::Mat& region) {
     return hull_area > 0 ? cv::contourArea(contours[0]) / hull_area : 0;
 }
 
-// The median over the region's edge of the grey step across it, read a pixel beyond the edge
-// pixel on either side: large at a table's frame, small where a lighting gradient crosses a
-// threshold.
-double medianEdgeStep(const cv::Mat& small, const cv::Mat& region) {
+// The 25th percentile over the region's edge of the grey step across it, read a pixel beyond
+// the edge pixel on either side: large at a table's frame all round, small where a lighting
+// gradient crosses a threshold over a quarter of the edge or more (the median was fooled by a
+// belt whose gradient split it where dark parts lay across the split: the parts' edges made
+// the upper half of the steps).
+double lowerQuartileEdgeStep(const cv::Mat& small, const cv::Mat& region) {
     std::vector<float> steps;
     const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
     for (int y = 0; y < region.rows; ++y)
@@ -89,9 +91,9 @@ double medianEdgeStep(const cv::Mat& small, const cv::Mat& region) {
             }
         }
     if (steps.empty()) return 0;
-    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 4),
                      steps.end());
-    return steps[steps.size() / 2];
+    return steps[steps.size() / 4];
 }
 
 // The candidate table of one grey class (CV_8U 0/255 over `small`), or an empty Mat when it
@@ -111,7 +113,7 @@ cv::Mat tableOfClass(const cv::Mat& small, const cv::Mat& cls) {
     const double beyond_grey = cv::mean(small, table == 0)[0];
     const double contrast = std::abs(table_grey - beyond_grey);
     if (contrast < kMinStep * std::max(table_grey, beyond_grey)) return {};
-    if (medianEdgeStep(small, table) < kMinEdgeStepShare * contrast) return {};
+    if (lowerQuartileEdgeStep(small, table) < kMinEdgeStepShare * contrast) return {};
     return table;
 }
 

@@ -14,12 +14,13 @@ namespace visguide {
 // 8x: one grey class (Otsu) forms one connected region with the parts lying on it as holes (at
 // least 2% of it) that covers 20-85% of the view, is convex (95% of its hull), is surrounded by
 // the other class along at least a quarter of the image border, and differs from it by at least
-// 30% of its grey, with a step at its edge of at least half that difference. The mask is that
-// region with its holes, less a band of 8 px along its edge (the table's frame). A lighting
-// gradient or vignetting does not qualify (no step at the edge), nor do parts on a belt that
+// 30% of its grey, with a step of at least half that difference along three quarters of its edge
+// or more. The mask is that region with its holes, less a band of 8 px along its edge (the
+// table's frame). A lighting gradient or vignetting does not qualify (no step at the edge, even
+// where parts lie along the line where it crosses the threshold), nor do parts on a belt that
 // fills the view (the belt is then more than 85%), nor one large part alone (no holes); of the
-// 81 photographs of opencv-doc's and python3-skimage's data, 3 qualify: pca_test1's light
-// table, and single objects on a contrasting ground (a box, a logo).
+// 124 images in opencv-doc's and python3-skimage's data, 2 qualify: pca_test1's light table and
+// a logo on a contrasting ground.
 cv::Mat findBeltRegion(const cv::Mat& grey);
 
 // `roi` when it is set (non-empty), else findBeltRegion(grey): the one rule for which region an

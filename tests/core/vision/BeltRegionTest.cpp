@@ -86,6 +86,20 @@ class BeltRegionTest : public QObject {
         QVERIFY(findBeltRegion(withNoise(img, 2, 2)).empty());
     }
 
+    // A belt that fills the view, with a lighting gradient strong enough that the grey classes
+    // split it where the gradient crosses the threshold, and parts lying along that line: the
+    // bright side is convex, with parts as holes, and has a step along half its edge (the parts'
+    // sides), none along the other half. A VisionBench glare scene like this was searched in its
+    // bright side only (4 parts of 208 missed) while the median step decided.
+    void beltSplitByItsGradient_partsAlongTheSplit_wholeView() {
+        cv::Mat img = belt(190, 0.45, 0);  // 104 grey at the left edge, clipped at the right
+        darkParts(img, 40);
+        const int split = 169;  // where the bright class begins, at 1/8 of the view
+        for (int y : {0, 120, 240, 360})
+            cv::rectangle(img, cv::Rect(split - 120, y, 120, 70), cv::Scalar(40), cv::FILLED);
+        QVERIFY(findBeltRegion(withNoise(img, 2, 2)).empty());
+    }
+
     void realPhotographsOfABelt_wholeView_data() {
         QTest::addColumn<QString>("path");
         QTest::newRow("skimage coins") << "/usr/lib/python3/dist-packages/skimage/data/coins.png";
