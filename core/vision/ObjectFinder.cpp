@@ -120,6 +120,24 @@ double angleDifference(double a, double b, double modulus) {
     return wrapAngle(a - b + 0.5 * modulus, modulus) - 0.5 * modulus;
 }
 
+// The full-resolution fit of the candidate's pose and of each alternative, the best.
+RefineResult bestRefinement(const cv::Mat& grey, const Candidate& fd, const RefineSettings& rs) {
+    RefineResult r = PoseRefiner::refine(grey, *fd.model, fd.pose, rs);
+    for (const MatchPose& alternative : fd.alternatives) {
+        RefineResult a = PoseRefiner::refine(grey, *fd.model, alternative, rs);
+        if (a.pose.score > r.pose.score) r = a;
+    }
+    return r;
+}
+
+// A part that the similarity fits worse than this is fitted again with an anisotropic stretch
+// of up to kMaxStretch (RefineSettings::max_stretch): perspective, or a part that is not quite
+// the trained shape (a sweet's outline, a shadow on one side). Only then: the stretch's two
+// extra unknowns doubled the angle's error on parts the similarity fits (VisionBench 0.0045 ->
+// 0.0104 degrees).
+constexpr double kStretchBelowScore = 0.85;
+constexpr double kMaxStretch = 0.06;
+
 // The candidate with only the poses (its own and its alternatives') that pass verification, the
 // best remaining one as its pose; none when no pose passes.
 std::optional<Candidate> verifiedPoses(const CandidateArbiter& arbiter, Candidate fd) {
@@ -558,10 +576,12 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
     for (auto fd : verified) {
         const auto ti = Clock::now();
         rs.sign = static_cast<float>(fd.model->polarity() * seg.polarity);
-        RefineResult r = PoseRefiner::refine(grey, *fd.model, fd.pose, rs);
-        for (const MatchPose& alternative : fd.alternatives) {
-            RefineResult a = PoseRefiner::refine(grey, *fd.model, alternative, rs);
-            if (a.pose.score > r.pose.score) r = a;
+        RefineResult r = bestRefinement(grey, fd, rs);
+        if (r.pose.score < kStretchBelowScore) {
+            RefineSettings stretched = rs;
+            stretched.max_stretch = kMaxStretch;
+            RefineResult s = bestRefinement(grey, fd, stretched);
+            if (s.pose.score > r.pose.score) r = s;
         }
         fd.pose = r.pose;
         fd.coverage = r.coverage;

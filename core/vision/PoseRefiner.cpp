@@ -7,6 +7,12 @@
 
 namespace visguide {
 
+namespace {
+// The stretch's prior, of the data's weight times the squared model radius (its Jacobian's
+// scale): weak, a few percent of what the outline says.
+constexpr double kStretchPrior = 0.01;
+}  // namespace
+
 RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const MatchPose& start,
                                  const RefineSettings& settings) {
     // A sparse point set first, all points to finish.
@@ -15,6 +21,10 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
     MatchPose c = start;
     double offset = 0;  // of the outline along the model normals (RefineSettings)
     const bool fit_offset = !round && settings.max_outline_offset_px > 0;
+    // The anisotropic stretch E = [[a, b], [b, -a]] about the origin, in the image (RefineSettings)
+    double stretch_a = 0, stretch_b = 0;
+    const bool fit_stretch = settings.max_stretch > 0;
+    const int unknowns = fit_stretch ? 7 : 5;  // u, v, angle, scale, offset [, a, b]
     double range = 3.0;
     double matched = 0, inView = 0;
     double matched_without_offset = 0;  // the same edges scored against the similarity alone
@@ -22,8 +32,8 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
     for (int it = 0; it < 9; ++it) {
         const size_t stride = it < 3 ? 4 : 1;
         const double cth = std::cos(c.theta), sth = std::sin(c.theta);
-        cv::Matx<double, 5, 5> A = cv::Matx<double, 5, 5>::zeros();
-        cv::Vec<double, 5> bvec = cv::Vec<double, 5>::all(0);
+        cv::Matx<double, 7, 7> A = cv::Matx<double, 7, 7>::zeros();
+        cv::Vec<double, 7> bvec = cv::Vec<double, 7>::all(0);
         double weight_sum = 0;
         matched = 0;
         matched_without_offset = 0;
@@ -34,8 +44,9 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
             const double mx = c.s * (cth * q.x - sth * q.y), my = c.s * (sth * q.x + cth * q.y);
             const cv::Point2f n(static_cast<float>(cth * q.nx - sth * q.ny),
                                 static_cast<float>(sth * q.nx + cth * q.ny));
-            const cv::Point2f p(static_cast<float>(mx + c.u + offset * n.x),
-                                static_cast<float>(my + c.v + offset * n.y));
+            const double dx = mx + offset * n.x, dy = my + offset * n.y;
+            const cv::Point2f p(static_cast<float>(c.u + dx + stretch_a * dx + stretch_b * dy),
+                                static_cast<float>(c.v + dy + stretch_b * dx - stretch_a * dy));
             if (p.x < 1 || p.y < 1 || p.x > grey.cols - 2 || p.y > grey.rows - 2) continue;
             inView += 1;
             float t = 0, slope = 0;
@@ -47,20 +58,30 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
             if (std::abs(t) >= tukey) continue;
             const double w0 = std::pow(1 - (t / tukey) * (t / tukey), 2);
             // Residual along the normal: n . (p(pose + d) - e) with e = p + t n.
-            const double J[5] = {n.x, n.y, n.x * (-my) + n.y * mx,
-                                 n.x * (mx / c.s) + n.y * (my / c.s), 1.0};
+            const double J[7] = {n.x,
+                                 n.y,
+                                 n.x * (-my) + n.y * mx,
+                                 n.x * (mx / c.s) + n.y * (my / c.s),
+                                 1.0,
+                                 n.x * dx - n.y * dy,
+                                 n.x * dy + n.y * dx};
             weight_sum += w0;
-            for (int r = 0; r < 5; ++r) {
+            for (int r = 0; r < unknowns; ++r) {
                 bvec[r] += w0 * J[r] * t;
-                for (int k = 0; k < 5; ++k) A(r, k) += w0 * J[r] * J[k];
+                for (int k = 0; k < unknowns; ++k) A(r, k) += w0 * J[r] * J[k];
             }
         }
         if (round) A(2, 2) += 1e9;  // a round part has no angle to fit
         // On a near-round part an offset and a change of scale move the outline alike; the prior
         // (a tenth of the data's weight) leaves such a change to the scale.
         A(4, 4) += fit_offset ? 0.1 * weight_sum : 1e9;
-        for (int r = 0; r < 5; ++r) A(r, r) += 1e-6;
-        cv::Vec<double, 5> d;
+        // Without the stretch its rows are empty and solve to 0.
+        const double stretch_prior =
+            fit_stretch ? kStretchPrior * weight_sum * M.radius() * M.radius() : 1.0;
+        A(5, 5) += stretch_prior;
+        A(6, 6) += stretch_prior;
+        for (int r = 0; r < 7; ++r) A(r, r) += 1e-6;
+        cv::Vec<double, 7> d;
         if (!cv::solve(A, bvec, d, cv::DECOMP_CHOLESKY)) break;
         c.u += d[0];
         c.v += d[1];
@@ -68,6 +89,8 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
         c.s = std::clamp(c.s + d[3], settings.scale_min - 0.02, settings.scale_max + 0.02);
         offset = std::clamp(offset + d[4], -settings.max_outline_offset_px,
                             settings.max_outline_offset_px);
+        stretch_a = std::clamp(stretch_a + d[5], -settings.max_stretch, settings.max_stretch);
+        stretch_b = std::clamp(stretch_b + d[6], -settings.max_stretch, settings.max_stretch);
         range = std::max(1.5, range * 0.7);
         if (stride == 1 && it >= 4 && std::abs(d[0]) + std::abs(d[1]) < 2e-4 &&
             std::abs(d[2]) < 2e-6)

@@ -22,6 +22,10 @@ struct RefineSettings {
     // edges along the sides fell beyond the 1 px of the score. Nuisance only: the pose reported
     // is the similarity's. Not fitted on a round part, where it is a change of scale. 0: off.
     double max_outline_offset_px = 1.5;
+    // The outline may also be stretched in the image by up to this (E = [[a, b], [b, -a]] about
+    // the model origin, |a|, |b| <= max_stretch): perspective makes a part look longer one way
+    // than the other, which no similarity absorbs. Nuisance only, as the offset. 0: off.
+    double max_stretch = 0;
 };
 
 struct RefineResult {

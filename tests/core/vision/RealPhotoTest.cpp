@@ -68,6 +68,45 @@ struct Laid {
     double angle_deg, scale;
 };
 
+struct SweetMatch {
+    int whole = 0, whole_found = 0;  // sweets of the truth not cut by the border
+    int false_reports = 0;           // reports near no sweet of the truth, whole or cut
+    double worst_px = 0;             // of the whole sweets found
+};
+
+// Reports on smarties.png seen through the homography H (identity: the photograph as it is)
+// against the colour circle fits of photos/smarties.json, mapped by H.
+SweetMatch matchSweets(const std::vector<Instance>& found, const cv::Matx33d& H) {
+    std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/smarties.json");
+    const nlohmann::json truth = nlohmann::json::parse(f);
+    SweetMatch m;
+    std::vector<bool> used(found.size(), false);
+    for (const auto& p : truth["parts"]) {
+        const cv::Vec3d q = H * cv::Vec3d(p["u"].get<double>(), p["v"].get<double>(), 1);
+        const double u = q[0] / q[2], v = q[1] / q[2];
+        int best = -1;
+        double best_d = 6;
+        for (size_t i = 0; i < found.size(); ++i) {
+            const double d = std::hypot(found[i].u - u, found[i].v - v);
+            if (d < best_d) {
+                best_d = d;
+                best = static_cast<int>(i);
+            }
+        }
+        if (best >= 0) used[static_cast<size_t>(best)] = true;
+        if (p["cut_by_border"]) continue;
+        ++m.whole;
+        if (best < 0) {
+            qWarning("sweet at (%.1f, %.1f) not found", u, v);
+            continue;
+        }
+        ++m.whole_found;
+        m.worst_px = std::max(m.worst_px, best_d);
+    }
+    for (bool u : used) m.false_reports += u ? 0 : 1;
+    return m;
+}
+
 // A backlit photograph of six identical dark blades on a light table (opencv-doc's
 // pca_test1.jpg), the table's dark frame and the room in view: the table is the region of
 // interest, and a finder holds the blade trained at (430, 240).
@@ -174,47 +213,50 @@ class RealPhotoTest : public QObject {
     // colours are found where the colour-based circle fits of photos/smarties.json put them
     // (their grey contrast differs from the trained one's by up to 2.5x), and nothing else.
     void find_smarties_wholeSweetsFoundNoneFalse() {
-        std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/smarties.json");
-        QVERIFY(f.good());
-        const nlohmann::json truth = nlohmann::json::parse(f);
         const cv::Mat image = readGrey(std::string(kOpencvData) + "smarties.png");
         ObjectFinder finder;
         finder.addModel(ShapeModel::train("SWEET", image, Segmenter(), at(268, 117)));
-        const FindResult r = finder.find(image);
-        int whole = 0, wholeFound = 0, falseReports = 0;
-        double worst = 0;
-        std::vector<bool> used(r.instances.size(), false);
-        for (const auto& p : truth["parts"]) {
-            const double u = p["u"], v = p["v"];
-            int best = -1;
-            for (size_t i = 0; i < r.instances.size(); ++i)
-                if (std::hypot(r.instances[i].u - u, r.instances[i].v - v) < 6 &&
-                    (best < 0 || std::hypot(r.instances[i].u - u, r.instances[i].v - v) <
-                                     std::hypot(r.instances[size_t(best)].u - u,
-                                                r.instances[size_t(best)].v - v)))
-                    best = static_cast<int>(i);
-            if (best >= 0) used[size_t(best)] = true;
-            if (p["cut_by_border"]) continue;
-            ++whole;
-            if (best >= 0) {
-                ++wholeFound;
-                worst = std::max(worst, std::hypot(r.instances[size_t(best)].u - u,
-                                                   r.instances[size_t(best)].v - v));
-            } else {
-                qWarning("sweet at (%.1f, %.1f) not found", u, v);
-            }
-        }
-        for (bool u : used) falseReports += u ? 0 : 1;
+        const SweetMatch m = matchSweets(finder.find(image).instances, cv::Matx33d::eye());
         qInfo(
             "smarties: %d of %d whole sweets found, %d false, worst position %.2f px (the truth "
             "is the colour outline; the grey silhouette includes the soft shadow)",
-            wholeFound, whole, falseReports, worst);
-        QCOMPARE(falseReports, 0);
-        // Measured: 8 of 10, the two missed (a brown one touching a red one, a red one whose
-        // shadow doubles its outline on one side) score 0.62-0.64 against 0.65; positions up
-        // to 2.6 px off the colour outline, towards the shadow (README, real photographs).
-        QVERIFY2(wholeFound >= 8, "fewer whole sweets found than the README reports");
-        QVERIFY(worst < 3.0);
+            m.whole_found, m.whole, m.false_reports, m.worst_px);
+        QCOMPARE(m.false_reports, 0);
+        // 8 of 10 before the stretch: a brown sweet touching a red one, and a red one whose
+        // shadow doubles its outline on one side, scored 0.62-0.64 against 0.65 as similarities.
+        // Positions up to 2.6 px off the colour outline, towards the shadow (README).
+        QCOMPARE(m.whole_found, m.whole);
+        QVERIFY(m.worst_px < 3.0);
+    }
+
+    // The smarties photographed by a tilted camera (a keystone: the top of the view 5% or 10%
+    // narrower on each side than the bottom, so the sweets look up to 20% narrower than tall
+    // there): trained on the photograph as it is, every whole sweet is found in the tilted view.
+    // As similarities 5 and 1 of the 10; the anisotropic stretch of the full-resolution fit
+    // takes the perspective up (RefineSettings::max_stretch).
+    void find_smartiesThroughATiltedCamera_everyWholeSweet_data() {
+        QTest::addColumn<double>("keystone");
+        QTest::newRow("5% each side") << 0.05;
+        QTest::newRow("10% each side") << 0.10;
+    }
+    void find_smartiesThroughATiltedCamera_everyWholeSweet() {
+        QFETCH(double, keystone);
+        const cv::Mat image = readGrey(std::string(kOpencvData) + "smarties.png");
+        ObjectFinder finder;
+        finder.addModel(ShapeModel::train("SWEET", image, Segmenter(), at(268, 117)));
+        const float w = static_cast<float>(image.cols), h = static_cast<float>(image.rows);
+        const float d = static_cast<float>(keystone) * w;
+        const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+        const cv::Point2f to[4] = {{d, 0}, {w - d, 0}, {w, h}, {0, h}};
+        const cv::Matx33d H = cv::getPerspectiveTransform(from, to);
+        cv::Mat tilted;
+        cv::warpPerspective(image, tilted, H, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        const SweetMatch m = matchSweets(finder.find(tilted).instances, H);
+        qInfo("%d of %d whole sweets found, %d false, worst %.2f px", m.whole_found, m.whole,
+              m.false_reports, m.worst_px);
+        QCOMPARE(m.false_reports, 0);
+        QCOMPARE(m.whole_found, m.whole);
+        QVERIFY(m.worst_px < 3.0);
     }
 
     // A backlit photograph of six identical dark blades on a light table (opencv-doc's
