@@ -164,7 +164,8 @@ SampleCell SampleCell::build(const CellDescription& description,
                 throw std::runtime_error("teaching pose of " + name + " is not reachable");
             // The cell's gripper as the operator starts with it (sample cell: 18 mm opening over
             // 12.7 mm strips, 2.65 mm of air each side; 4 x 8 mm fingers; a 1 mm (4 px) safety
-            // margin, since half a pixel of clearance is within the mask's accuracy).
+            // margin of physical air beside a finger: the clearance it is compared with is
+            // already a lower bound).
             const GripperDescription& hand = description.gripper;
             Grip gripper;
             gripper.opening_mm = hand.opening_mm;

@@ -10,6 +10,20 @@
 namespace visguide {
 namespace {
 
+// How far (px) a part may reach from the centre of a solid foreground pixel: the pixel's own
+// half diagonal (0.71) and what a neighbouring pixel the mask calls belt may still hold of the
+// part. The segmentation's threshold is capped at 30% of the part level (vision/Segmenter.h),
+// so such a pixel holds less than 30% of part: at most a corner triangle reaching 0.55 px from
+// its corner. The clearance is measured to that reach, so it is never optimistic.
+constexpr double kPartReachPx = 1.25;
+// Spacing (px) of the samples along a free window's outline; the distance field is 1-Lipschitz,
+// so the outline's true minimum is at most half of it below the samples'.
+constexpr double kOutlineStepPx = 0.25;
+// Bilinear interpolation of the distance field between pixel centres overshoots the distance at
+// d from the nearest centre by at most 1 / (4 d) (the field's curvature is at most 1 / d): a
+// quarter pixel wherever the part is not already within reach.
+constexpr double kInterpolationSlackPx = 0.25;
+
 void buildPrefix(const cv::Mat& ones, std::vector<int>& prefix) {
     const int w = ones.cols;
     prefix.assign(static_cast<std::size_t>(ones.rows) * (w + 1), 0);
@@ -165,10 +179,10 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
 
     constexpr double kInf = std::numeric_limits<double>::infinity();
     if (solid > 0) {
-        // A covered pixel centre lies `deepest` from the nearest non-solid centre, i.e. that
-        // minus half a pixel inside the foreground's edge.
+        // A covered pixel centre lies `deepest` from the nearest non-solid centre; the part may
+        // reach half a pixel beyond that centre's pixel edge, and at least that deep it lies.
         const double cap = static_cast<double>(width_ + height_);
-        r.clearance_mm = -(std::min(static_cast<double>(deepest), cap) - 0.5) * mm_per_px_;
+        r.clearance_mm = -std::min(static_cast<double>(deepest), cap) * mm_per_px_;
         return r;
     }
     if (!any_solid_) {
@@ -181,7 +195,7 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
     for (int k = 0; k < 4; ++k) {
         const Eigen::Vector2d& a = quad.uv[k];
         const Eigen::Vector2d& b = quad.uv[(k + 1) % 4];
-        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.5)));
+        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kOutlineStepPx)));
         for (int i = 0; i < n; ++i) {
             const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
             if (p.x() < -0.5 || p.y() < -0.5 || p.x() > width_ - 0.5 || p.y() > height_ - 0.5)
@@ -189,9 +203,12 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
             best = std::min(best, distanceToSolidAt(p.x(), p.y()));
         }
     }
+    double reach = kPartReachPx + kOutlineStepPx / 2 + kInterpolationSlackPx;
     // A window cut by the image border has part of its in-image outline along the border, not
-    // on the quad's edges: take the nearest of its pixel centres as well.
+    // on the quad's edges: take the nearest of its pixel centres as well (any point of the
+    // window lies within half a pixel diagonal of one).
     if (!r.visible) {
+        reach = std::max(reach, kPartReachPx + M_SQRT1_2);
         for (int v = row_lo; v <= row_hi; ++v) {
             double lo, hi;
             if (!rowSpan(quad, v, lo, hi)) continue;
@@ -201,8 +218,8 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
             for (int u = u0; u <= u1; ++u) best = std::min(best, static_cast<double>(d[u]));
         }
     }
-    // Pixel centre to pixel centre, less half a pixel for the foreground pixel's own extent.
-    r.clearance_mm = std::isfinite(best) ? (best - 0.5) * mm_per_px_ : kInf;
+    // To the nearest solid pixel centre, less the part's reach from it.
+    r.clearance_mm = std::isfinite(best) ? (best - reach) * mm_per_px_ : kInf;
     return r;
 }
 

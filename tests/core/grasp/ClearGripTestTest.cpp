@@ -92,14 +92,16 @@ class ClearGripTestTest : public QObject {
         QTest::addColumn<double>("u1");
         QTest::addColumn<double>("expected_mm");
         QTest::addColumn<int>("fg");
-        // Foreground block: columns 100..119, rows 100..119.
-        // Window from u = 130: nearest fg centre 11 px, less half a pixel: 10.5 px.
-        QTest::newRow("free, 10.5 px") << 130.0 << 140.0 << 10.5 * kMmPerPx << 0;
-        QTest::newRow("free, 2 px") << 122.0 << 140.0 << 2.5 * kMmPerPx << 0;
+        // Foreground block: columns 100..119, rows 100..119. A free window's clearance is its
+        // distance to the nearest fg centre less the part's reach from it (1.25 px), the
+        // outline's sampling (0.125) and the interpolation's slack (0.25): 1.625 px in all.
+        // Window from u = 130: nearest fg centre 11 px: 9.375 px.
+        QTest::newRow("free, 11 px between centres") << 130.0 << 140.0 << 9.375 * kMmPerPx << 0;
+        QTest::newRow("free, 3 px between centres") << 122.0 << 140.0 << 1.375 * kMmPerPx << 0;
         // Window over columns 115..119 (5 of them, rows 100..119 = 20): the deepest covered
-        // centre is 5 px from the block's background, 4.5 px inside its edge.
-        QTest::newRow("overlap 5 columns") << 115.0 << 125.0 << -4.5 * kMmPerPx << 100;
-        QTest::newRow("overlap 1 column") << 119.0 << 125.0 << -0.5 * kMmPerPx << 20;
+        // centre is 5 px from the block's background.
+        QTest::newRow("overlap 5 columns") << 115.0 << 125.0 << -5.0 * kMmPerPx << 100;
+        QTest::newRow("overlap 1 column") << 119.0 << 125.0 << -1.0 * kMmPerPx << 20;
     }
     void clearance_handMadeMask() {
         QFETCH(double, u0);
@@ -116,6 +118,62 @@ class ClearGripTestTest : public QObject {
         QCOMPARE(f.noise_pixels, 0);
         QVERIFY(f.visible);
         QCOMPARE(f.pixels, int(std::floor(u1) - std::ceil(u0) + 1) * 20);
+    }
+
+    // A neighbour's edge at any sub-pixel position and direction, masked as the segmentation
+    // does at its worst (a pixel is foreground when more than 30% of it is part: the threshold's
+    // cap, vision/Segmenter.h), and a finger beside it at any sub-pixel gap (negative: over it):
+    // the clearance never exceeds the true gap, so at a margin of 0 a finger over the part by
+    // any fraction of a pixel is never clear; and it is at most 2.5 px below it, so a finger
+    // 3 px away is clear. (At half a pixel of reach, as before, a finger 0.15 px over an edge
+    // along the columns read +0.15 px.)
+    void clearance_subPixelEdges_neverOptimistic_data() {
+        QTest::addColumn<double>("edge_deg");  // the edge's normal, from +u
+        QTest::newRow("along the columns") << 0.0;
+        QTest::newRow("30 degrees") << 30.0;
+        QTest::newRow("diagonal") << 45.0;
+    }
+    void clearance_subPixelEdges_neverOptimistic() {
+        QFETCH(double, edge_deg);
+        constexpr double kCap = 0.3;
+        constexpr int kSub = 8;  // subsamples per pixel side for the coverage
+        const Eigen::Vector2d n(std::cos(edge_deg * M_PI / 180), std::sin(edge_deg * M_PI / 180));
+        const Eigen::Vector2d t(-n.y(), n.x());
+        const Eigen::Vector2d o(300, 300);
+        int checked = 0;
+        for (int e = 0; e < 10; ++e) {
+            const double edge = 0.1 * e + 0.05;  // the part: (p - o) . n < edge
+            cv::Mat mask = emptyMask();
+            for (int v = 260; v < 340; ++v)
+                for (int u = 260; u < 340; ++u) {
+                    int inside = 0;
+                    for (int i = 0; i < kSub; ++i)
+                        for (int j = 0; j < kSub; ++j) {
+                            const Eigen::Vector2d p(u - 0.5 + (i + 0.5) / kSub,
+                                                    v - 0.5 + (j + 0.5) / kSub);
+                            inside += (p - o).dot(n) < edge && (p - o).dot(t) > -40 &&
+                                      (p - o).dot(t) < 40 && (p - o).dot(n) > -30;
+                        }
+                    if (inside > kCap * kSub * kSub) mask.at<uchar>(v, u) = 255;
+                }
+            const ClearGripImage image(mask, kMmPerPx);
+            for (int g = -4; g <= 20; ++g) {
+                const double gap = 0.15 * g;
+                const Eigen::Vector2d a = o + (edge + gap) * n - 10 * t;
+                const Eigen::Vector2d b = a + 20 * t;
+                const FingerQuad window{{a, b, b + 8 * n, a + 8 * n}};
+                const double clearance_px = image.measureFinger(window).clearance_mm / kMmPerPx;
+                QVERIFY2(clearance_px <= gap + 1e-9,
+                         qPrintable(QString("edge %1, gap %2: clearance %3 px")
+                                        .arg(edge)
+                                        .arg(gap)
+                                        .arg(clearance_px)));
+                if (g == 20) QVERIFY(clearance_px >= 0.5);
+                if (gap <= 0) QVERIFY(clearance_px < 0);
+                ++checked;
+            }
+        }
+        QCOMPARE(checked, 250);
     }
 
     void counts_matchBruteForceOverRandomWindows() {
@@ -167,8 +225,9 @@ class ClearGripTestTest : public QObject {
             for (const FingerClearance& f : g.fingers) {
                 QCOMPARE(f.foreground_pixels, 0);
                 QCOMPARE(f.background_fraction, 1.0);
-                // 2 mm beside the part, to within a pixel of rasterisation.
-                QVERIFY2(std::abs(f.clearance_mm - 2.0) < 0.3,
+                // 2 mm beside the part: never more, and at most 2.5 px (rasterisation, the
+                // part's reach from a pixel centre) less.
+                QVERIFY2(f.clearance_mm <= 2.0 && f.clearance_mm > 2.0 - 2.5 * kMmPerPx,
                          qPrintable(QString::number(f.clearance_mm)));
             }
         }
@@ -236,8 +295,9 @@ class ClearGripTestTest : public QObject {
         grip.safety_margin_mm = margin_mm;
         const GripClearance g = clearGripTest(image, calib, grip, kC, 0);
         QCOMPARE(g.clear, clear);
-        QVERIFY2(std::abs(g.fingers[0].clearance_mm - 1.0) < 0.3,
-                 qPrintable(QString::number(g.fingers[0].clearance_mm)));
+        QVERIFY2(
+            g.fingers[0].clearance_mm <= 1.0 && g.fingers[0].clearance_mm > 1.0 - 2.5 * kMmPerPx,
+            qPrintable(QString::number(g.fingers[0].clearance_mm)));
         if (!clear) QVERIFY2(g.reason.find("safety margin") != std::string::npos, g.reason.c_str());
     }
 
@@ -270,7 +330,10 @@ class ClearGripTestTest : public QObject {
             QVERIFY2(g.clear == c.clear, c.name);
             QCOMPARE(g.fingers[0].foreground_pixels, int(c.px.size()));
             QVERIFY(g.fingers[0].background_fraction < 1.0);
-            if (c.clear) QVERIFY2(std::abs(g.fingers[0].clearance_mm - 2.0) < 0.3, c.name);
+            if (c.clear)
+                QVERIFY2(g.fingers[0].clearance_mm <= 2.0 &&
+                             g.fingers[0].clearance_mm > 2.0 - 2.5 * kMmPerPx,
+                         c.name);
         }
         // A real neighbour whose corner alone (one pixel) pokes into the window: that pixel is
         // not isolated, so it blocks.
