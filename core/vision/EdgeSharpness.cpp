@@ -41,24 +41,32 @@ double weakEdgeSlope(const cv::Mat& grey, const cv::Mat& gx, const cv::Mat& gy,
         const int a = grey.at<uchar>(y0, x0), b = grey.at<uchar>(y1, x1);
         return (a >= kClippedGrey && b >= kClippedGrey) || (a == 0 && b == 0);
     };
-    std::vector<float> peaks;
+    std::vector<float> across_columns, across_rows;  // crossings met scanning rows, columns
     for (int y = 0; y < mask.rows; y += 2) {
         const uchar* m = mask.ptr<uchar>(y);
         for (int x = 1; x < mask.cols; ++x)
             if ((m[x] != 0) != (m[x - 1] != 0) && !clipped(y, x - 1, y, x))
-                peaks.push_back(steepestNear(gx, gy, y, x, 0, 1));
+                across_columns.push_back(steepestNear(gx, gy, y, x, 0, 1));
     }
     for (int y = 1; y < mask.rows; ++y) {
         const uchar* m = mask.ptr<uchar>(y);
         const uchar* above = mask.ptr<uchar>(y - 1);
         for (int x = 0; x < mask.cols; x += 2)
             if ((m[x] != 0) != (above[x] != 0) && !clipped(y - 1, x, y, x))
-                peaks.push_back(steepestNear(gx, gy, y, x, 1, 0));
+                across_rows.push_back(steepestNear(gx, gy, y, x, 1, 0));
     }
-    if (static_cast<int>(peaks.size()) < kMinEdgeCrossings) return 0;
-    auto quarter = peaks.begin() + static_cast<std::ptrdiff_t>(peaks.size() / 4);
-    std::nth_element(peaks.begin(), quarter, peaks.end());
-    return std::sqrt(*quarter) / 8;  // a 3x3 Sobel is 8 times the slope
+    // Motion blurs one direction only: the weaker of the two directions' quartiles, so that the
+    // few edges across the motion (an upright blade among lying ones) are not outvoted.
+    double weakest = 0;
+    for (std::vector<float>* peaks : {&across_columns, &across_rows}) {
+        if (static_cast<int>(peaks->size()) < kMinEdgeCrossings / 2) continue;
+        auto quarter = peaks->begin() + static_cast<std::ptrdiff_t>(peaks->size() / 4);
+        std::nth_element(peaks->begin(), quarter, peaks->end());
+        const double slope = std::sqrt(*quarter) / 8;  // a 3x3 Sobel is 8 times the slope
+        weakest = weakest > 0 ? std::min(weakest, slope) : slope;
+    }
+    if (static_cast<int>(across_columns.size() + across_rows.size()) < kMinEdgeCrossings) return 0;
+    return weakest;
 }
 
 EdgeThresholds edgeThresholds(double contrast, double weak_level1_slope) {

@@ -7,11 +7,12 @@
 
 namespace visguide {
 
-// The 25th percentile, over the mask's boundary crossings along rows and columns (every second
-// one; none where `grey` is clipped on both sides), of the steepest gradient magnitude (grey
-// levels per pixel of `grey`, whose 3x3 Sobel in CV_16S `gx`, `gy` are) within 2 px of the
-// crossing: the slope of the weaker quarter of the parts' edges. 0 when the mask has fewer than
-// kMinEdgeCrossings such crossings.
+// The 25th percentile, over the mask's boundary crossings along every second row, and along
+// every second column, of the steepest gradient magnitude (grey levels per pixel of `grey`, whose
+// 3x3 Sobel in CV_16S `gx`, `gy` are) within 2 px of the crossing (none where `grey` is clipped
+// on both sides): the slope of the weaker quarter of the parts' edges, in the weaker of the two
+// directions (with at least half of kMinEdgeCrossings crossings). 0 when the mask has fewer than
+// kMinEdgeCrossings such crossings in all.
 double weakEdgeSlope(const cv::Mat& grey, const cv::Mat& gx, const cv::Mat& gy,
                      const cv::Mat& mask);
 

@@ -51,6 +51,27 @@ class EdgeSharpnessTest : public QObject {
                  qPrintable(QString::number(slope)));
     }
 
+    // Motion along the rows blurs only the edges met scanning them: long lying bars (sharp
+    // along their length) and one upright bar, blurred by 11 px along the rows, read the blurred
+    // slope, not the sharp majority's.
+    void weakEdgeSlope_motionAlongRows_readsTheBlurredDirection() {
+        Measured m;
+        m.grey = cv::Mat(240, 320, CV_8U, cv::Scalar(200));
+        m.mask = cv::Mat::zeros(m.grey.size(), CV_8U);
+        for (const cv::Rect r :
+             {cv::Rect(20, 20, 280, 16), cv::Rect(20, 60, 280, 16), cv::Rect(20, 100, 280, 16),
+              cv::Rect(20, 140, 280, 16), cv::Rect(150, 170, 16, 60)}) {
+            m.grey(r).setTo(60);
+            m.mask(r).setTo(255);
+        }
+        cv::blur(m.grey, m.grey, {11, 1});
+        cv::Sobel(m.grey, m.gx, CV_16S, 1, 0, 3);
+        cv::Sobel(m.grey, m.gy, CV_16S, 0, 1, 3);
+        const double slope = weakSlope(m);
+        QVERIFY2(std::abs(slope - 140.0 / 11) < 0.15 * 140.0 / 11,
+                 qPrintable(QString::number(slope)));
+    }
+
     void weakEdgeSlope_sharpEdges_steeperThanAnyBlur() { QVERIFY(weakSlope(discs(1)) > 60); }
 
     // A belt the camera clipped, and a mask boundary over it (a highlight run into the belt):

@@ -117,7 +117,8 @@ struct LightTable {
     double trained_length = 0;  // px, of the trained blade (blob analysis)
 };
 
-LightTable lightTable() {
+// `with_roi`: the table is the truth's region of interest, else found by itself (BeltRegion).
+LightTable lightTable(bool with_roi = true) {
     LightTable t;
     std::ifstream f(VISGUIDE_SOURCE_DIR "/tests/core/vision/photos/light_table.json");
     t.truth = nlohmann::json::parse(f);
@@ -127,7 +128,7 @@ LightTable lightTable() {
     t.roi = cv::Mat::zeros(t.image.size(), CV_8U);
     t.roi(cv::Rect(r[0], r[1], r[2], r[3])) = 255;
     TrainingSelection selection = at(430, 240);
-    selection.roi = t.roi;
+    if (with_roi) selection.roi = t.roi;
     t.finder.addModel(ShapeModel::train("BLADE", t.image, Segmenter(), selection));
     for (const auto& p : t.truth["parts"])
         if (std::hypot(p["u"].get<double>() - 430, p["v"].get<double>() - 240) < 20)
@@ -295,22 +296,29 @@ class RealPhotoTest : public QObject {
         QTest::addColumn<double>("sigma");
         QTest::addColumn<int>("motion_w");
         QTest::addColumn<int>("motion_h");
-        QTest::newRow("defocus, sigma 3 px") << 3.0 << 1 << 1;
-        QTest::newRow("motion 11 px across the blades") << 0.0 << 1 << 11;
-        QTest::newRow("motion 11 px along them") << 0.0 << 11 << 1;
+        QTest::addColumn<bool>("table_found_by_itself");  // else the truth's region of interest
+        QTest::newRow("defocus, sigma 3 px") << 3.0 << 1 << 1 << false;
+        QTest::newRow("motion 11 px across the blades") << 0.0 << 1 << 11 << false;
+        QTest::newRow("motion 11 px along them") << 0.0 << 11 << 1 << false;
+        // Along the five lying blades and across the upright one, whose few blurred edges a
+        // quartile over both directions outvoted (5 of 6; the truth's rectangle, which takes in
+        // the blurred frame, hid that).
+        QTest::newRow("motion 11 px along them, no region") << 0.0 << 11 << 1 << true;
     }
     void find_blurredLightTable_everyBladeFound() {
         QFETCH(double, sigma);
         QFETCH(int, motion_w);
         QFETCH(int, motion_h);
-        const LightTable table = lightTable();
+        QFETCH(bool, table_found_by_itself);
+        const LightTable table = lightTable(!table_found_by_itself);
         if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
         cv::Mat blurred;
         if (sigma > 0)
             cv::GaussianBlur(table.image, blurred, {0, 0}, sigma);
         else
             cv::blur(table.image, blurred, {motion_w, motion_h});
-        const FindResult found = table.finder.find(blurred, table.roi);
+        const FindResult found =
+            table.finder.find(blurred, table_found_by_itself ? cv::Mat() : table.roi);
         const BladeMatch m = matchBlades(table, found);
         qInfo("%d of %zu blades found, %zu reports, worst %.2f px off, lowest score %.3f",
               m.matched, table.truth["parts"].size(), found.instances.size(), m.worst_px,
