@@ -179,8 +179,9 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
 
     constexpr double kInf = std::numeric_limits<double>::infinity();
     if (solid > 0) {
-        // A covered pixel centre lies `deepest` from the nearest non-solid centre; the part may
-        // reach half a pixel beyond that centre's pixel edge, and at least that deep it lies.
+        // The deepest covered pixel centre lies `deepest` from the nearest non-solid centre:
+        // the window reaches about that far into the part (its edge lies within a pixel of that
+        // centre either way); reported as the overlap.
         const double cap = static_cast<double>(width_ + height_);
         r.clearance_mm = -std::min(static_cast<double>(deepest), cap) * mm_per_px_;
         return r;
