@@ -137,6 +137,9 @@ RefineResult bestRefinement(const cv::Mat& grey, const Candidate& fd, const Refi
 // 0.0104 degrees).
 constexpr double kStretchBelowScore = 0.85;
 constexpr double kMaxStretch = 0.06;
+// The refit looks this far (px) for its edges at first: a 6% stretch moves the ends of a part of
+// radius 130 px by 8 px (pca_test1 through a 5% keystone: the lowest blade 0.63 at 3 px, 0.82).
+constexpr double kStretchSearchPx = 8;
 
 // The candidate with only the poses (its own and its alternatives') that pass verification, the
 // best remaining one as its pose; none when no pose passes.
@@ -580,6 +583,7 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
         if (r.pose.score < kStretchBelowScore) {
             RefineSettings stretched = rs;
             stretched.max_stretch = kMaxStretch;
+            stretched.initial_range_px = kStretchSearchPx;
             RefineResult s = bestRefinement(grey, fd, stretched);
             if (s.pose.score > r.pose.score) r = s;
         }

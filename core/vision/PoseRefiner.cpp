@@ -25,7 +25,7 @@ RefineResult PoseRefiner::refine(const cv::Mat& grey, const ShapeModel& M, const
     double stretch_a = 0, stretch_b = 0;
     const bool fit_stretch = settings.max_stretch > 0;
     const int unknowns = fit_stretch ? 7 : 5;  // u, v, angle, scale, offset [, a, b]
-    double range = 3.0;
+    double range = settings.initial_range_px;
     double matched = 0, inView = 0;
     double matched_without_offset = 0;  // the same edges scored against the similarity alone
     const float brightOverDark = static_cast<float>(M.brightOverDark());

@@ -26,6 +26,10 @@ struct RefineSettings {
     // the model origin, |a|, |b| <= max_stretch): perspective makes a part look longer one way
     // than the other, which no similarity absorbs. Nuisance only, as the offset. 0: off.
     double max_stretch = 0;
+    // How far (px) along its normal an edge point looks for the image edge at the first
+    // iteration; the range then shrinks to 1.5 px. Wider reaches the ends of a long part that a
+    // tracked similarity leaves several pixels off (perspective), at the risk of a neighbour's.
+    double initial_range_px = 3;
 };
 
 struct RefineResult {

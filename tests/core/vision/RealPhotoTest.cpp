@@ -143,17 +143,22 @@ struct BladeMatch {
 };
 
 // The reports of `found` against the blob analysis of the truth file.
-BladeMatch matchBlades(const LightTable& table, const FindResult& found) {
+// The photograph seen through H (identity: as it is), whose change of the blades' lengths
+// widens the allowance by `length_change` (a share) of half a blade.
+BladeMatch matchBlades(const LightTable& table, const FindResult& found,
+                       const cv::Matx33d& H = cv::Matx33d::eye(), double length_change = 0) {
     BladeMatch m;
     for (const auto& p : table.truth["parts"]) {
         // A blade shorter or longer than the trained one is fitted on the shape they share (the
         // waist, an end): its centroid lies up to half the difference in length from where the
         // trained blade's frame origin lands (the upright blade, 3.6% shorter: 5.1 px; its
         // silhouette matches the trained one's best, IoU 0.944 against 0.940, aligned that way).
+        const double length = p["length_px"].get<double>();
         const double allowed =
-            2.5 + 0.5 * std::abs(p["length_px"].get<double>() - table.trained_length);
+            2.5 + 0.5 * std::abs(length - table.trained_length) + 0.5 * length_change * length;
+        const cv::Vec3d q = H * cv::Vec3d(p["u"].get<double>(), p["v"].get<double>(), 1);
         for (const Instance& in : found.instances) {
-            const double d = std::hypot(in.u - p["u"].get<double>(), in.v - p["v"].get<double>());
+            const double d = std::hypot(in.u - q[0] / q[2], in.v - q[1] / q[2]);
             if (d > 10) continue;
             ++m.matched;
             if (d >= allowed) {
@@ -327,6 +332,31 @@ class RealPhotoTest : public QObject {
         QCOMPARE(found.instances.size(), table.truth["parts"].size());
         QCOMPARE(m.beyond_allowance, 0);
         QVERIFY(m.worst_deg < 1.0);
+    }
+
+    // The light table through a tilted camera (a keystone: the top of the view 5% narrower on
+    // each side): every blade found. Tracked as similarities, the lowest blade's ends lay beyond
+    // the 3 px the fit looks for edges; the stretch refit looks 8 px (0.63 -> 0.82; 5 of 6
+    // before).
+    void find_lightTableThroughATiltedCamera_everyBladeFound() {
+        const LightTable table = lightTable();
+        if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
+        const float w = static_cast<float>(table.image.cols);
+        const float h = static_cast<float>(table.image.rows);
+        const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+        const cv::Point2f to[4] = {{0.05f * w, 0}, {0.95f * w, 0}, {w, h}, {0, h}};
+        const cv::Matx33d H = cv::getPerspectiveTransform(from, to);
+        cv::Mat tilted, roi;
+        cv::warpPerspective(table.image, tilted, H, table.image.size(), cv::INTER_LINEAR,
+                            cv::BORDER_REPLICATE);
+        cv::warpPerspective(table.roi, roi, H, table.image.size(), cv::INTER_NEAREST);
+        const FindResult found = table.finder.find(tilted, roi);
+        const BladeMatch m = matchBlades(table, found, H, 0.10);
+        qInfo("%d of %zu blades found, %zu reports, worst %.2f px, lowest score %.3f", m.matched,
+              table.truth["parts"].size(), found.instances.size(), m.worst_px, m.lowest_score);
+        QCOMPARE(m.matched, int(table.truth["parts"].size()));
+        QCOMPARE(found.instances.size(), table.truth["parts"].size());
+        QCOMPARE(m.beyond_allowance, 0);
     }
 
     // Real cut-outs (the dark jar lid and the coin of opencv-doc's stuff.jpg, photographed on a
