@@ -54,6 +54,9 @@ struct ErrorRecord {
 struct Stats {
     int truths = 0, hits = 0, detections = 0, false_pos = 0, distractor_reports = 0;
     int covered = 0, covered_hits = 0, partly_out = 0, partly_out_hits = 0;
+    // Scenes whose exposure clipped the belt (over 1% of its pixels at 250 or more): there a
+    // highlight open to the belt cannot be told from missing material (README, glare).
+    int scenes = 0, belt_clipped_scenes = 0, unclipped_truths = 0, unclipped_hits = 0;
     double se_pos = 0, se_ang = 0;
     int n_err = 0, n_ang = 0;
     std::vector<double> times, cpu;          // wall and thread CPU time per image, ms
@@ -84,6 +87,10 @@ struct Stats {
         if (covered) std::printf(", covered found %d/%d", covered_hits, covered);
         if (partly_out) std::printf(", partly out found %d/%d", partly_out_hits, partly_out);
         std::printf(")\n");
+        if (belt_clipped_scenes > 0)
+            std::printf("%-28s recall %6.2f%% in the %d of %d scenes whose belt is not clipped\n",
+                        "", 100.0 * unclipped_hits / std::max(1, unclipped_truths),
+                        scenes - belt_clipped_scenes, scenes);
         if (!cpu.empty())
             std::printf("%-28s CPU time per image (one thread): median %.1f ms  p95 %.1f ms\n", "",
                         median(cpu), p95(cpu));
@@ -304,6 +311,16 @@ int main(int argc, char** argv) {
         return out;
     };
 
+    // Of the belt's pixels (more than 3 px from every part), the share at 250 or more.
+    auto beltClippedShare = [&](const Scene& scene, const cv::Mat& image) {
+        cv::Mat parts = cv::Mat::zeros(image.size(), CV_8U);
+        for (const auto& p : scene.parts) parts |= maker.footprint(scene, p);
+        cv::dilate(parts, parts, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+        const cv::Mat belt = parts == 0;
+        return cv::countNonZero(belt & (image >= 250)) /
+               std::max(1.0, double(cv::countNonZero(belt)));
+    };
+
     auto evaluate = [&](int sceneIndex, const Scene& scene, const std::vector<PartTruth>& truth,
                         const std::vector<PlacedTruth>& placed,
                         const std::map<int, PartContext>& ctx, const std::vector<Detection>& dets,
@@ -461,8 +478,16 @@ int main(int argc, char** argv) {
             std::vector<Detection> dets;
             for (const auto& in : fr.instances)
                 dets.push_back({in.model, in.u, in.v, in.angle_deg, in.scale});
+            const int truths_before = vis.truths, hits_before = vis.hits;
             evaluate(s, scene, rr.parts, placed, ctx, dets, rs.motion_blur_px > 0 ? kBlurDeg : 0,
                      rs.gain, vis);
+            ++vis.scenes;
+            if (beltClippedShare(scene, rr.image) > 0.01) {
+                ++vis.belt_clipped_scenes;
+            } else {
+                vis.unclipped_truths += vis.truths - truths_before;
+                vis.unclipped_hits += vis.hits - hits_before;
+            }
             vis.times.push_back(fr.total_ms);
             for (const auto& c : fr.per_class) vis.class_ms[c.model] += c.coarse_ms + c.track_ms;
             vis.level_ms.resize(std::max(vis.level_ms.size(), fr.per_level_ms.size()), 0.0);
