@@ -68,6 +68,16 @@ struct Laid {
     double angle_deg, scale;
 };
 
+// A tilted camera's view of an image of `size`: the top edge narrower by `share` of the width on
+// each side, the bottom edge as it is (source pixel -> tilted pixel).
+cv::Matx33d keystoneOf(cv::Size size, double share) {
+    const float w = static_cast<float>(size.width), h = static_cast<float>(size.height);
+    const float d = static_cast<float>(share) * w;
+    const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    const cv::Point2f to[4] = {{d, 0}, {w - d, 0}, {w, h}, {0, h}};
+    return cv::getPerspectiveTransform(from, to);
+}
+
 struct SweetMatch {
     int whole = 0, whole_found = 0;  // sweets of the truth not cut by the border
     int false_reports = 0;           // reports near no sweet of the truth, whole or cut
@@ -250,11 +260,7 @@ class RealPhotoTest : public QObject {
         const cv::Mat image = readGrey(std::string(kOpencvData) + "smarties.png");
         ObjectFinder finder;
         finder.addModel(ShapeModel::train("SWEET", image, Segmenter(), at(268, 117)));
-        const float w = static_cast<float>(image.cols), h = static_cast<float>(image.rows);
-        const float d = static_cast<float>(keystone) * w;
-        const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-        const cv::Point2f to[4] = {{d, 0}, {w - d, 0}, {w, h}, {0, h}};
-        const cv::Matx33d H = cv::getPerspectiveTransform(from, to);
+        const cv::Matx33d H = keystoneOf(image.size(), keystone);
         cv::Mat tilted;
         cv::warpPerspective(image, tilted, H, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
         const SweetMatch m = matchSweets(finder.find(tilted).instances, H);
@@ -341,11 +347,7 @@ class RealPhotoTest : public QObject {
     void find_lightTableThroughATiltedCamera_everyBladeFound() {
         const LightTable table = lightTable();
         if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
-        const float w = static_cast<float>(table.image.cols);
-        const float h = static_cast<float>(table.image.rows);
-        const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-        const cv::Point2f to[4] = {{0.05f * w, 0}, {0.95f * w, 0}, {w, h}, {0, h}};
-        const cv::Matx33d H = cv::getPerspectiveTransform(from, to);
+        const cv::Matx33d H = keystoneOf(table.image.size(), 0.05);
         cv::Mat tilted, roi;
         cv::warpPerspective(table.image, tilted, H, table.image.size(), cv::INTER_LINEAR,
                             cv::BORDER_REPLICATE);
