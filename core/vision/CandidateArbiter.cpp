@@ -101,6 +101,66 @@ bool CandidateArbiter::isGlare(const cv::Point& p, double max_patch, double rim)
     return area >= 0 && area <= max_patch;
 }
 
+double CandidateArbiter::partLevel(const std::vector<cv::Point>& material) const {
+    std::vector<float> levels;
+    for (const cv::Point& p : material) levels.push_back(normalized_.at<float>(p));
+    if (levels.empty()) return 0;
+    auto mid = levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 2);
+    std::nth_element(levels.begin(), mid, levels.end());
+    return *mid;
+}
+
+int CandidateArbiter::notBesideSoftLight(const Candidate& fd, const std::vector<cv::Point>& belt,
+                                         const std::vector<cv::Point>& material) const {
+    if (normalized_.empty()) return static_cast<int>(belt.size());
+    const ShapeModel& M = *fd.model;
+    const double half = M.radius() * fd.pose.s / 2 + kSoftDepthPx + 1;
+    const cv::Rect box =
+        cv::Rect(cv::Point(cvFloor(fd.pose.u / 2 - half), cvFloor(fd.pose.v / 2 - half)),
+                 cv::Point(cvCeil(fd.pose.u / 2 + half) + 1, cvCeil(fd.pose.v / 2 + half) + 1)) &
+        cv::Rect(0, 0, mask_.cols, mask_.rows);
+    if (box.empty()) return static_cast<int>(belt.size());
+    const NearestMaterial near = nearestDeepMaterial(box, partLevel(material));
+    const double reach = kGlareReach * std::sqrt(M.area()) * fd.pose.s / 2;
+    int open = 0;
+    for (const cv::Point& p : belt) {
+        const bool beside = box.contains(p) && near.lit.at<uchar>(p - box.tl()) &&
+                            near.dist.at<float>(p - box.tl()) <= reach;
+        open += beside ? 0 : 1;
+    }
+    return open;
+}
+
+CandidateArbiter::NearestMaterial CandidateArbiter::nearestDeepMaterial(const cv::Rect& box,
+                                                                        double part_level) const {
+    // Deep: no belt within kSoftDepthPx (a sharp edge's blur is gone there).
+    cv::Mat deep;
+    const int d = 2 * kSoftDepthPx + 1;
+    cv::erode(mask_(box), deep, cv::getStructuringElement(cv::MORPH_RECT, {d, d}), {-1, -1}, 1,
+              cv::BORDER_CONSTANT, cv::Scalar(0));
+    NearestMaterial out;
+    cv::Mat labels;
+    cv::distanceTransform(deep == 0, out.dist, labels, cv::DIST_L2, cv::DIST_MASK_5,
+                          cv::DIST_LABEL_PIXEL);
+    // Each deep pixel carries its own label: whether it is lit, by label.
+    std::vector<uchar> litOf(static_cast<size_t>(box.area()) + 1, 0);
+    const float lit_below = static_cast<float>((1 - kLitFraction) * part_level);
+    for (int y = 0; y < box.height; ++y) {
+        const float* n = normalized_.ptr<float>(box.y + y) + box.x;
+        const uchar* dp = deep.ptr<uchar>(y);
+        const int* lb = labels.ptr<int>(y);
+        for (int x = 0; x < box.width; ++x)
+            if (dp[x] && n[x] < lit_below) litOf[static_cast<size_t>(lb[x])] = 1;
+    }
+    out.lit.create(box.size(), CV_8U);
+    for (int y = 0; y < box.height; ++y) {
+        const int* lb = labels.ptr<int>(y);
+        uchar* o = out.lit.ptr<uchar>(y);
+        for (int x = 0; x < box.width; ++x) o[x] = litOf[static_cast<size_t>(lb[x])];
+    }
+    return out;
+}
+
 void CandidateArbiter::maskGradient(int x, int y, double& gx, double& gy) const {
     // The 0/1 mask smoothed over 3x3 (so that a boundary reads over a pixel each side), then
     // the Sobel derivative / 8, at one pixel: only the few points deep inside another candidate
@@ -150,19 +210,23 @@ bool CandidateArbiter::verify(const Candidate& fd) const {
         return inside && mask_.at<uchar>(yi, xi) != 0;
     };
     int n = 0;
-    std::vector<cv::Point> belt;
+    std::vector<cv::Point> belt, material;
     for (const auto& q : M.interiorSamples()) {
         int xi = 0, yi = 0;
         if (!pixelOf(q, xi, yi)) continue;
         ++n;
-        if (!mask_.at<uchar>(yi, xi)) belt.emplace_back(xi, yi);
+        (mask_.at<uchar>(yi, xi) ? material : belt).emplace_back(xi, yi);
     }
     if (n > 0 && static_cast<double>(belt.size()) > max_belt_fraction_ * n) {
         // Unless the belt is glare: enclosed patches, each small against the model.
         const double maxPatch = kMaxGlarePatch * M.area() * fd.pose.s * fd.pose.s / 4;
-        int open = 0;
         const double rim = std::max(2.0, kGlareRim * M.radius() * fd.pose.s / 2);
-        for (const cv::Point& p : belt) open += isGlare(p, maxPatch, rim) ? 0 : 1;
+        std::vector<cv::Point> unexplained;
+        for (const cv::Point& p : belt)
+            if (!isGlare(p, maxPatch, rim)) unexplained.push_back(p);
+        const bool needSoftLight = static_cast<double>(unexplained.size()) > max_belt_fraction_ * n;
+        const int open = needSoftLight ? notBesideSoftLight(fd, unexplained, material)
+                                       : static_cast<int>(unexplained.size());
         if (open > max_belt_fraction_ * n ||
             static_cast<double>(belt.size()) > kMaxGlareFraction * n)
             return false;

@@ -47,14 +47,35 @@ class CandidateArbiter {
     //    within kGlareRim of the model radius of such a pixel (the spot's rim, where its light
     //    falls off through the belt's grey), or
     //  - an enclosed patch (a background component off the image border) of at most
-    //    kMaxGlarePatch of the model's area, which the part's material closes all round.
-    // Missing material (a plate of another size, a strip one hole shorter) is belt of the belt's
-    // grey open to the outside, and still refused.
+    //    kMaxGlarePatch of the model's area, which the part's material closes all round, or
+    //  - where the nearest material well inside the part (no belt within kSoftDepthPx, beyond
+    //    the blur of a sharp edge) is lit by kLitFraction of the part level or more, and lies
+    //    within kGlareReach of the square root of the model's area: a highlight's light fades
+    //    into the part over many pixels, where missing material ends at the part's sharp edge.
+    //    This holds where the belt is clipped too, where the core's saturation says nothing.
+    // Missing material (a plate of another size, a strip one hole shorter) is belt open to the
+    // outside that ends at the part's sharp edge, and is still refused.
     static constexpr double kMaxGlareFraction = 0.5;
     static constexpr double kMaxGlarePatch = 0.35;
     static constexpr double kGlareContrast = 0.5;
     static constexpr double kGlareRim = 0.12;
+    static constexpr double kGlareReach = 0.6;
+    static constexpr double kLitFraction = 0.2;
+    static constexpr int kSoftDepthPx = 2;
     bool isGlare(const cv::Point& p, double max_patch, double rim) const;
+    // Of `belt` (level-1 pixels of the candidate's interior), those not beside softly lit
+    // material (the last rule above); `material`: its interior samples on material.
+    int notBesideSoftLight(const Candidate& fd, const std::vector<cv::Point>& belt,
+                           const std::vector<cv::Point>& material) const;
+    // The median level (on normalized_) of the candidate's interior samples on material.
+    double partLevel(const std::vector<cv::Point>& material) const;
+    // Over `box` (level 1), for each pixel: the distance to the nearest material pixel with no
+    // belt within kSoftDepthPx, and whether that pixel is lit (see above).
+    struct NearestMaterial {
+        cv::Mat dist;  // CV_32F, level-1 px
+        cv::Mat lit;   // CV_8U, 0 or 1
+    };
+    NearestMaterial nearestDeepMaterial(const cv::Rect& box, double part_level) const;
     // Whether a bright pixel lies within `rim` (Euclidean, level-1 px) of p: looked up around
     // the few belt pixels that ask, not by a distance transform of the whole frame per image.
     bool nearBrightPixel(const cv::Point& p, double rim) const;

@@ -160,6 +160,8 @@ private slots:
     void find_harderScenes_targetsMet();
     void find_distractorsAndTexture_giveNoInstance();
     void find_coveredAndPartlyOutOfView_found();
+    void find_glareOpenToAClippedBelt_partFoundShorterStripNot_data();
+    void find_glareOpenToAClippedBelt_partFoundShorterStripNot();
     void truth_modelFrameOfRaisedOrResizedPart_isWhereTheRendererDrawsIt();
     void arbiter_teAcrossCoinAndLaInItsNotch_isSuppressed_regression3();
     void find_laInCoinNotch_bothFound_regression3_data();
@@ -487,6 +489,72 @@ void VisionTest::find_coveredAndPartlyOutOfView_found()
     QVERIFY(special >= 6);
     for (const auto& m : sc.misses) qWarning("missed %s", m.c_str());
     QVERIFY2(sc.hits >= sc.truths - 1, qPrintable(QString("found %1 of %2").arg(sc.hits).arg(sc.truths)));
+}
+
+void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot_data()
+{
+    QTest::addColumn<QString>("part");
+    QTest::addColumn<double>("spot_x_mm");  // the spot's centre, along x of the part frame
+    // Of the part's area, what the spot saturates at unit gain (VisionBench's glare set: up to a
+    // quarter).
+    QTest::addColumn<double>("core_fraction");
+    QTest::newRow("LIG, spot on its last hole (6%)") << "LIG" << 25.4 << 0.06;
+    QTest::newRow("LIG, spot on its last hole (4%)") << "LIG" << 25.4 << 0.04;
+    QTest::newRow("LIG, spot between its last two holes (8%)") << "LIG" << 19.0 << 0.08;
+    QTest::newRow("LIG, spot on its end (6%)") << "LIG" << 31.0 << 0.06;
+    QTest::newRow("TE, spot on one end of its bar (12%)") << "TE" << 12.7 << 0.12;
+    QTest::newRow("TE, spot on the other end (8%)") << "TE" << -12.7 << 0.08;
+    QTest::newRow("TE, spot on its junction (15%)") << "TE" << 0.0 << 0.15;
+    QTest::newRow("COIN, spot on the end of an arm (10%)") << "COIN" << 25.4 << 0.1;
+    QTest::newRow("LA, spot on its long edge (10%)") << "LA" << 30.0 << 0.1;
+}
+
+void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot()
+{
+    // An exposure that clips the whole belt (200 x 1.45), and a specular highlight saturating an
+    // end of a part: its core runs into the clipped belt, so the mask shows the part one end
+    // short, as a strip one hole shorter (LIG4) beside it shows it. The highlight's light fades
+    // into the part over many pixels, the LIG4's end is a sharp edge: the part is found, the
+    // LIG4 is not taken for a LIG.
+    QFETCH(QString, part);
+    QFETCH(double, spot_x_mm);
+    QFETCH(double, core_fraction);
+    Trained& T = trained();
+    SceneMaker maker(T.cam);
+    Scene scene = maker.single(part.toStdString(), 20, -60, -220);
+    const Eigen::Vector2d xy = maker.pixelToTable(T.cam.width / 2.0 + 60, T.cam.height / 2.0 + 230);
+    scene.addPart(samplePart("LIG4"), {xy.x(), xy.y(), 20});
+    RenderSettings rs = lit(1.45, 0.0);
+    rs.seed = 29;
+    RenderSettings::Highlight h;
+    const Eigen::Vector2d spot = scene.parts[0].pointInBase({spot_x_mm, 0});
+    const Eigen::Vector2d uv = T.cam.project({spot.x(), spot.y(), imagedFaceZ(scene, scene.parts[0])});
+    h.u = uv.x();
+    h.v = uv.y();
+    // 60 + 400 exp(-r^2 / 2 sigma^2) >= 255 within r^2 <= 1.44 sigma^2: a core of 4.5 sigma^2.
+    h.sigma_px = std::sqrt(core_fraction * T.models.at(part.toStdString()).area() / 4.5);
+    h.amplitude_grey = 400;
+    h.on_parts_only = true;
+    rs.highlights = {h};
+    const cv::Mat image = SceneRenderer(T.cam, rs).render(scene);
+    QVERIFY2(cv::countNonZero(image >= 250) > image.rows * image.cols / 2, "the belt is clipped");
+    const FindResult fr = T.finder.find(image);
+    const Frame2 E = modelFrameInImage(T.cam, scene, scene.parts[0], T.model_on_part.at(part.toStdString()), 1.0);
+    const Eigen::Vector2d lig4 = scene.parts[1].pointInBase({0, 0});
+    const Eigen::Vector2d lig4uv = T.cam.project({lig4.x(), lig4.y(), imagedFaceZ(scene, scene.parts[1])});
+    QString found;
+    int onPart = 0, onLig4 = 0;
+    for (const auto& in : fr.instances) {
+        found += QString(" %1 (%2, %3) %4;").arg(in.model.c_str()).arg(in.u, 0, 'f', 1).arg(in.v, 0, 'f', 1).arg(in.score, 0, 'f', 2);
+        if (in.model == part.toStdString() && std::hypot(in.u - E.u, in.v - E.v) < 1 &&
+            std::abs(wrapDiff(in.angle_deg, E.deg, T.models.at(in.model).angleModulusDeg())) < 0.5)
+            ++onPart;
+        else if (std::hypot(in.u - lig4uv.x(), in.v - lig4uv.y()) < 100)
+            ++onLig4;
+    }
+    QVERIFY2(onPart == 1, qPrintable(QString("the %1 with the glare, at (%2, %3), not found; found:").arg(part).arg(E.u, 0, 'f', 1).arg(E.v, 0, 'f', 1) + found));
+    QVERIFY2(onLig4 == 0, qPrintable("the LIG4 reported; found:" + found));
+    QCOMPARE(static_cast<int>(fr.instances.size()), 1);
 }
 
 void VisionTest::truth_modelFrameOfRaisedOrResizedPart_isWhereTheRendererDrawsIt()
