@@ -55,7 +55,8 @@ struct Stats {
     int truths = 0, hits = 0, detections = 0, false_pos = 0, distractor_reports = 0;
     int covered = 0, covered_hits = 0, partly_out = 0, partly_out_hits = 0;
     // Scenes whose exposure clipped the belt (over 1% of its pixels at 250 or more): there a
-    // highlight open to the belt cannot be told from missing material (README, glare).
+    // highlight open to the belt cannot be told from missing material by its saturation, only
+    // by how its light fades into the part (README, glare).
     int scenes = 0, belt_clipped_scenes = 0, unclipped_truths = 0, unclipped_hits = 0;
     double se_pos = 0, se_ang = 0;
     int n_err = 0, n_ang = 0;
