@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cell/PickingCell.h"
 #include "cell/SampleCell.h"
@@ -72,7 +73,12 @@ nlohmann::json toJson(const RunReport& r) {
           {"touching", r.touching_share},
           {"clear_grip_test", r.clear_grip_test},
           {"servo", r.servo},
-          {"calib_error_mm", r.calib_error_mm}}},
+          {"calib_error_mm", r.calib_error_mm},
+          {"camera_error", r.camera_error.pose},
+          {"focal_error_percent", r.camera_error.focal_percent},
+          {"robot_error",
+           {r.robot_error.a1_mm, r.robot_error.a2_mm, r.robot_error.j1_deg,
+            r.robot_error.j2_deg}}}},
         {"models", r.provenance},
     };
 }
@@ -113,10 +119,37 @@ int exportCell(const std::string& dir, const SampleCell& cell, const PickingCell
     return 0;
 }
 
+// --camera-error DX,DY,DZ,RX,RY,RZ, --focal-error PERCENT, --robot-error DL1,DL2,DJ1,DJ2: how the
+// simulated world departs from what the controller believes (WorldErrors).
+void readWorldErrors(const CommandLine& args, PickingCellConfig& cfg) {
+    auto within = [](const std::string& flag, double v, double limit, const char* unit) {
+        if (!(std::abs(v) <= limit)) {
+            std::ostringstream msg;
+            msg << "option " << flag << ": " << v << " " << unit << " is beyond +-" << limit << " "
+                << unit;
+            throw UsageError(msg.str());
+        }
+        return v;
+    };
+    if (args.has("--camera-error")) {
+        const std::vector<double> e = args.numbers("--camera-error", 6);
+        for (size_t i = 0; i < 6; ++i)
+            cfg.camera_error.pose[i] = i < 3 ? within("--camera-error", e[i], 50, "mm")
+                                             : within("--camera-error", e[i], 10, "deg");
+    }
+    cfg.camera_error.focal_percent = args.numberOr("--focal-error", 0, -20, 20);
+    if (args.has("--robot-error")) {
+        const std::vector<double> e = args.numbers("--robot-error", 4);
+        cfg.robot_error = {
+            within("--robot-error", e[0], 20, "mm"), within("--robot-error", e[1], 20, "mm"),
+            within("--robot-error", e[2], 5, "deg"), within("--robot-error", e[3], 5, "deg")};
+    }
+}
+
 int runRun(const CommandLine& args) {
     args.allowOnly({"--parts", "--seed", "--belt-speed", "--touching", "--no-clear-grip", "--servo",
                     "--calib-error", "--json", "--rate", "--db", "--server", "--server-token",
-                    "--export-cell", "--cell"});
+                    "--export-cell", "--cell", "--camera-error", "--focal-error", "--robot-error"});
     if (args.has("--server-token") && !args.has("--server"))
         throw UsageError("--server-token is for --server HOST:PORT");
     if (args.has("--export-cell") && args.has("--server"))
@@ -138,6 +171,7 @@ int runRun(const CommandLine& args) {
     cfg.touching_share = args.numberOr("--touching", 0.2, 0, 1);
     cfg.clear_grip_test = !args.has("--no-clear-grip");
     cfg.calib_error_mm = args.numberOr("--calib-error", 0, 0, 50);
+    readWorldErrors(args, cfg);
     cfg.rate_per_min = args.numberOr("--rate", 50, 1, 300);
     const std::string servo = args.valueOr("--servo", "eol");
     if (servo == "eol")
@@ -200,8 +234,17 @@ int runRun(const CommandLine& args) {
               << "settings:               " << r.parts << " parts, seed " << r.seed << ", belt "
               << r.belt_speed_mm_s << " mm/s, touching " << r.touching_share << ", clear-grip "
               << (r.clear_grip_test ? "on" : "off") << ", servo " << r.servo << ", calib error "
-              << r.calib_error_mm << " mm\n"
-              << "parts seen:             " << r.parts_seen << "\n"
+              << r.calib_error_mm << " mm\n";
+    if (r.camera_error.any() || r.robot_error.any()) {
+        const auto& c = r.camera_error.pose;
+        const RobotError& re = r.robot_error;
+        std::cout << "world errors:           camera moved (" << c[0] << ", " << c[1] << ", "
+                  << c[2] << ") mm, turned (" << c[3] << ", " << c[4] << ", " << c[5]
+                  << ") deg, focal " << r.camera_error.focal_percent << "%; links " << re.a1_mm
+                  << ", " << re.a2_mm << " mm, joint zeros " << re.j1_deg << ", " << re.j2_deg
+                  << " deg\n";
+    }
+    std::cout << "parts seen:             " << r.parts_seen << "\n"
               << "picked:                 " << r.picked << "\n"
               << "skipped (no clear grip): " << r.skipped_no_clear_grip << "\n"
               << "missed:                 " << r.missed << "\n"
@@ -223,7 +266,9 @@ int runRun(const CommandLine& args) {
 const RegisterCommand reg{
     {"run",
      "run [--parts N] [--seed S] [--belt-speed MM_S] [--touching SHARE] [--no-clear-grip] "
-     "[--servo eol|ecl] [--calib-error MM] [--rate PER_MIN] [--db DB] [--cell CELL.json] "
+     "[--servo eol|ecl] [--calib-error MM] [--camera-error DX,DY,DZ,RX,RY,RZ] "
+     "[--focal-error PERCENT] [--robot-error DL1,DL2,DJ1,DJ2] [--rate PER_MIN] [--db DB] "
+     "[--cell CELL.json] "
      "[--server HOST:PORT [--server-token T]] [--export-cell DIR] [--json]   simulate the "
      "conveyor cell (default: the sample cell, samples/cell/cell.json; vision in this process, "
      "or through `visguide serve` with --server)",

@@ -12,6 +12,7 @@ visguide_add_core_module(cell
     PickingCell.cpp
     SampleCell.cpp
     PolygonGeometry.cpp
+    WorldErrors.cpp
   DEPENDS visguide::geometry visguide::scene visguide::robot visguide::camera visguide::cellfile
           visguide::calib
           visguide::vision visguide::grasp visguide::picking Eigen3::Eigen ${OpenCV_LIBS})

@@ -10,20 +10,20 @@ const char* servoStructureName(ServoStructure s) {
     return s == ServoStructure::EndpointOpenLoop ? "eol" : "ecl";
 }
 
-LookAndMoveServo::LookAndMoveServo(ServoStructure structure, ServoCell cell,
-                                   ServoSettings settings)
+LookAndMoveServo::LookAndMoveServo(ServoStructure structure, ServoCell cell, ServoSettings settings)
     : structure_(structure), cell_(std::move(cell)), settings_(settings) {
     if (!(settings_.sample_s > 0) || !(settings_.gain_per_s > 0) ||
         settings_.gain_per_s * settings_.sample_s >= 2)
-        throw std::invalid_argument("servo gain K * sample time must be in (0, 2) for a stable "
-                                    "loop, got " +
-                                    std::to_string(settings_.gain_per_s * settings_.sample_s));
+        throw std::invalid_argument(
+            "servo gain K * sample time must be in (0, 2) for a stable "
+            "loop, got " +
+            std::to_string(settings_.gain_per_s * settings_.sample_s));
     if (!(settings_.max_speed_mm_s > 0)) throw std::invalid_argument("servo speed must be > 0");
     X_base_vis_ = cell_.calib.X_base_vis();
 }
 
 Location LookAndMoveServo::trueTool(const JointVector& q) const {
-    return forwardKinematics(cell_.robot_true, q, cell_.X_flange_tool);
+    return forwardKinematics(cell_.robot_true, q + cell_.joint_offset_true, cell_.X_flange_tool);
 }
 
 std::optional<Location> LookAndMoveServo::measureToolInVis(const JointVector& q,
@@ -93,8 +93,7 @@ ServoResult LookAndMoveServo::run(const JointVector& q0, double t0, const Object
         if (blind) r.blind_samples++;
         r.final_error = e;
         const bool within = std::hypot(e(0), e(1)) < settings_.tol_mm &&
-                            std::abs(e(2)) < settings_.tol_mm &&
-                            std::abs(e(3)) < settings_.tol_deg;
+                            std::abs(e(2)) < settings_.tol_mm && std::abs(e(3)) < settings_.tol_deg;
         settled = within ? settled + 1 : 0;
         if (settled >= settle_samples) {
             r.converged = true;
@@ -111,8 +110,8 @@ ServoResult LookAndMoveServo::run(const JointVector& q0, double t0, const Object
         const Eigen::Matrix4d J = jacobian(cell_.robot_model, r.q, cell_.X_flange_tool);
         const Eigen::Vector4d qdot = J.fullPivLu().solve(xdot);
         if (!qdot.allFinite())
-            throw std::runtime_error("servo: Jacobian singular at q2 = " +
-                                     std::to_string(r.q(1)) + " deg");
+            throw std::runtime_error("servo: Jacobian singular at q2 = " + std::to_string(r.q(1)) +
+                                     " deg");
         r.q += qdot * dt;
         t += dt;
     }

@@ -31,22 +31,24 @@ enum class ServoStructure { EndpointOpenLoop, EndpointClosedLoop };
 const char* servoStructureName(ServoStructure s);  // "eol" / "ecl"
 
 struct ServoCell {
-    ScaraModel robot_true;          // the arm as built
-    ScaraModel robot_model;         // the arm as the controller models it (kinematic error)
-    Location X_flange_tool;         // TOOL (same in both)
-    CameraModel camera;             // the physical camera (the image formation)
-    Calibration calib;              // the estimated camera-robot calibration, to.cam = X_base_vis()
-    double fingertip_offset_mm = 0; // fingertips seen at +/- this along the tool's y axis
+    ScaraModel robot_true;   // the arm as built
+    ScaraModel robot_model;  // the arm as the controller models it (kinematic error)
+    Location X_flange_tool;  // TOOL (same in both)
+    CameraModel camera;      // the physical camera (the image formation)
+    Calibration calib;       // the estimated camera-robot calibration, to.cam = X_base_vis()
+    double fingertip_offset_mm = 0;  // fingertips seen at +/- this along the tool's y axis
+    // The true arm's joints read this more than commanded (zero offsets; J1, J2 in degrees).
+    JointVector joint_offset_true = JointVector::Zero();
 };
 
 struct ServoSettings {
-    double sample_s = 0.01;      // sampling instant of the look-and-move loop
-    double gain_per_s = 25;      // K: the error decays as exp(-K t) in the absence of limits
-    double max_speed_mm_s = 600; // on the set-point increments
-    double tol_mm = 0.05;        // converged when |e_xy| and |e_z| below this ...
-    double tol_deg = 0.05;       // ... and |e_rz| below this
+    double sample_s = 0.01;       // sampling instant of the look-and-move loop
+    double gain_per_s = 25;       // K: the error decays as exp(-K t) in the absence of limits
+    double max_speed_mm_s = 600;  // on the set-point increments
+    double tol_mm = 0.05;         // converged when |e_xy| and |e_z| below this ...
+    double tol_deg = 0.05;        // ... and |e_rz| below this
     double max_time_s = 1.5;
-    double pixel_noise_px = 0.0; // on each fingertip measurement (ECL), seeded
+    double pixel_noise_px = 0.0;  // on each fingertip measurement (ECL), seeded
     unsigned seed = 1;
 };
 
@@ -54,16 +56,16 @@ struct ServoSettings {
 using TaskError = Eigen::Vector4d;
 
 struct ServoResult {
-    JointVector q;                 // joints at the end
-    double t_end = 0;              // time at the end
+    JointVector q;     // joints at the end
+    double t_end = 0;  // time at the end
     int samples = 0;
     bool converged = false;
     TaskError final_error = TaskError::Zero();  // as the servo estimated it
-    int blind_samples = 0;         // ECL samples where a fingertip was out of view (EOL used)
+    int blind_samples = 0;  // ECL samples where a fingertip was out of view (EOL used)
 };
 
 class LookAndMoveServo {
-public:
+  public:
     // X_vis_obj(t): the tracked part's estimated pose in vis, at time t (vis.loc predicted).
     using ObjectTrack = std::function<Location(double t)>;
 
@@ -90,7 +92,7 @@ public:
     const ServoCell& cell() const { return cell_; }
     const ServoSettings& settings() const { return settings_; }
 
-private:
+  private:
     ServoStructure structure_;
     ServoCell cell_;
     ServoSettings settings_;

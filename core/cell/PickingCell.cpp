@@ -69,6 +69,13 @@ PickingCell::PickingCell(const SampleCell& cell, PickingCellConfig config)
     if (!(config_.calib_error_mm >= 0 && config_.calib_error_mm <= 50))
         throw std::invalid_argument("calibration error must be in [0, 50] mm, got " +
                                     std::to_string(config_.calib_error_mm));
+    for (double v : config_.camera_error.pose)
+        if (!std::isfinite(v)) throw std::invalid_argument("camera error must be finite");
+    if (!(std::abs(config_.camera_error.focal_percent) < 50))
+        throw std::invalid_argument("focal length error must be within +-50%");
+    const RobotError& re = config_.robot_error;
+    if (!std::isfinite(re.a1_mm + re.a2_mm + re.j1_deg + re.j2_deg))
+        throw std::invalid_argument("robot error must be finite");
     if (cell_.classes.empty()) throw std::invalid_argument("the cell has no taught classes");
     // The run reads each grip's two fingers (the servo's finger offset, the collision referee).
     for (const auto& c : cell_.classes) {
@@ -128,7 +135,9 @@ RunReport PickingCell::run(CellVision& vision) {
     std::map<int, TrackInfo> info;
     std::map<std::string, const TaughtClass*> taught;
     for (const auto& [name, w] : cfg.class_mix) taught[name] = &cell_.taught(name);
-    SceneRenderer renderer(cell_.camera, cell_.render);
+    // The world: the camera and the arm as built (the controller believes cell_'s).
+    const CameraModel true_camera = trueCamera(cell_.camera, cfg.camera_error);
+    SceneRenderer renderer(true_camera, cell_.render);
     // The empty belt, imaged once at the start of the run: the segmenter's reference.
     RenderSettings ref_settings = cell_.render;
     ref_settings.seed = cell_.render.seed + 7777777u;
@@ -139,9 +148,13 @@ RunReport PickingCell::run(CellVision& vision) {
     vision_setup.empty_belt = renderer.render(Scene{});
     vision.start(vision_setup);
     const Grip& any_grip = cell_.classes.front().grips.front();
-    ServoCell servo_cell{
-        cell_.robot,  cell_.robot, cell_.X_flange_tool,
-        cell_.camera, calib,       any_grip.opening_mm / 2 + any_grip.fingers.front().width_mm / 2};
+    ServoCell servo_cell{trueArm(cell_.robot, cfg.robot_error),
+                         cell_.robot,
+                         cell_.X_flange_tool,
+                         true_camera,
+                         calib,
+                         any_grip.opening_mm / 2 + any_grip.fingers.front().width_mm / 2,
+                         jointOffset(cfg.robot_error)};
     const LookAndMoveServo servo(cfg.servo, servo_cell, cfg.servo_settings);
     const ScaraModel& robot = cell_.robot;  // the controller's model
     const ArmConfig arm = ArmConfig::Lefty;
@@ -219,6 +232,8 @@ RunReport PickingCell::run(CellVision& vision) {
     rep.servo = servoStructureName(cfg.servo);
     rep.clear_grip_test = cfg.clear_grip_test;
     rep.calib_error_mm = cfg.calib_error_mm;
+    rep.camera_error = cfg.camera_error;
+    rep.robot_error = cfg.robot_error;
     rep.belt_speed_mm_s = cfg.belt_speed_mm_s;
     rep.touching_share = cfg.touching_share;
     rep.seed = cfg.seed;

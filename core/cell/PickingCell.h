@@ -18,6 +18,7 @@
 #include "cell/LookAndMoveServo.h"
 #include "cell/RunReport.h"
 #include "cell/SampleCell.h"
+#include "cell/WorldErrors.h"
 
 namespace visguide {
 
@@ -34,7 +35,11 @@ struct PickingCellConfig {
     double touching_share = 0.2;
     bool clear_grip_test = true;
     ServoStructure servo = ServoStructure::EndpointOpenLoop;
-    double calib_error_mm = 0;                // to.cam off by this at run time
+    double calib_error_mm = 0;  // to.cam off by this at run time
+    // The world as built departs from the controller's calibration and arm model by these: the
+    // images come from the true camera, the tool goes where the true arm puts it.
+    CameraError camera_error;
+    RobotError robot_error;
     double rate_per_min = 50;                 // offered arrivals
     std::map<std::string, double> class_mix;  // empty: all taught classes, equal weights
     // Along the belt (base y). Downstream to 450 mm (at most 690 mm from the base, of the

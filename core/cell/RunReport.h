@@ -4,6 +4,8 @@
 // `parts`.
 #include <string>
 
+#include "cell/WorldErrors.h"
+
 namespace visguide {
 
 struct RunReport {
@@ -43,6 +45,8 @@ struct RunReport {
     std::string servo;  // "eol" or "ecl"
     bool clear_grip_test = true;
     double calib_error_mm = 0;
+    CameraError camera_error;
+    RobotError robot_error;
     double belt_speed_mm_s = 0;
     double touching_share = 0;
     unsigned seed = 0;

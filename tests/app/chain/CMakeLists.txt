@@ -3,7 +3,7 @@
 # CliKillFaultTest: writers killed at random moments (issue 12).
 # CalibratedImageTest: images meeting calibrations (unknown image size, region of interest, lens).
 foreach(t Table1Test ChainLocateTest ModelsRoundTripTest CliBadInputTest CliHostileInputTest CalibratedImageTest
-    CliKillFaultTest RunCellFileTest)
+    CliKillFaultTest RunCellFileTest RunWorldErrorsTest)
   visguide_add_cli_test(${t} SOURCES ${t}.cpp LABELS chain)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
