@@ -6,6 +6,7 @@
 //   --ablate         also runs the harder set's scenes without motion blur, and without
 //                    highlights, to tell which condition costs accuracy
 //   --worst W        lists the W worst position errors of each set with their conditions
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -217,6 +218,7 @@ std::vector<RenderSettings::Highlight> glareSpots(const SceneMaker& maker, const
 
 int main(int argc, char** argv) {
     int nScenes = 50, nBaseline = 5, seedOffset = 0, worst = 0, onlySet = -1;
+    double tiltDeg = 0;  // the camera turned about its x axis: perspective across the view
     bool ablate = false;
     for (int i = 1; i < argc; ++i) {
         const bool hasValue = i + 1 < argc;
@@ -232,15 +234,24 @@ int main(int argc, char** argv) {
             ablate = true;
         else if (!std::strcmp(argv[i], "--set") && hasValue)
             onlySet = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--tilt") && hasValue)
+            tiltDeg = std::clamp(std::atof(argv[++i]), -45.0, 45.0);
         else {
             std::fprintf(stderr,
                          "usage: VisionBench [--scenes N] [--baseline-scenes M] [--seed-offset K] "
-                         "[--ablate] [--worst W] [--set K]\n");
+                         "[--ablate] [--worst W] [--set K] [--tilt DEG]\n");
             return 2;
         }
     }
     cv::setNumThreads(1);
-    const CameraModel cam = sceneCamera();
+    // --tilt: the camera turned about its own x axis (parts train and lie under its perspective:
+    // at 600 mm a 10-degree tilt scales the view's far edge about 3% against its near edge).
+    CameraModel cam = sceneCamera();
+    {
+        Eigen::Isometry3d X = cam.X_base_cam.isometry();
+        X.linear() = Eigen::AngleAxisd(tiltDeg * M_PI / 180, Eigen::Vector3d::UnitX()) * X.linear();
+        cam.X_base_cam = Location(X);
+    }
     SceneMaker maker(cam);
     RenderSettings base;
     base.noise_sigma = 2.0;
