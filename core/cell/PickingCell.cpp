@@ -263,11 +263,24 @@ RunReport PickingCell::run(CellVision& vision) {
             polygon::placed({shapes[a.class_name]->centroid()}, partPose(a, t))[0];
         return conveyor.along(c);
     };
+    // The arrivals in the order of their along-belt positions at travel 0: the belt carries
+    // every part by the same travel, so the parts near an along-belt range at time t are one
+    // contiguous run of this order (looked up, not scanned: a long run's images each scanned
+    // every part).
+    std::vector<std::pair<double, std::size_t>> by_along;
+    by_along.reserve(arrivals.size());
+    for (std::size_t i = 0; i < arrivals.size(); ++i)
+        by_along.push_back({partAlong(arrivals[i], 0) - conveyor.travelAt(0), i});
+    std::sort(by_along.begin(), by_along.end());
     // The real scene at time t near the along-belt range [lo, hi].
     auto sceneAt = [&](double t, double lo, double hi) {
         Scene scene;
         scene.table_z = cell_.table_z;
-        for (const PartArrival& a : arrivals) {
+        const double travel = conveyor.travelAt(t);
+        auto it = std::lower_bound(by_along.begin(), by_along.end(),
+                                   std::make_pair(lo - 40 - travel - 1, std::size_t{0}));
+        for (; it != by_along.end() && it->first <= hi + 40 - travel + 1; ++it) {
+            const PartArrival& a = arrivals[it->second];
             if (removed_at[a.id] <= t) continue;
             const double s = partAlong(a, t);
             if (s < lo - 40 || s > hi + 40) continue;
