@@ -117,7 +117,7 @@ PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& configured_roi,
     const cv::Mat roi = beltRegionOr(configured_roi, grey);
     out.belt_region_found = configured_roi.empty() && !roi.empty();
     out.segmentation = segmenter_.segment(grey, roi);
-    out.find = finder_.find(grey, roi);
+    out.find = finder_.find(grey, roi, ObjectFinder::EmptyRegion::WholeImage);  // looked above
     const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),
                                      settings_.tolerance);
     for (const Instance& instance : out.find.instances)

@@ -329,7 +329,7 @@ std::vector<MatchPose> turnedAlternatives(const Level& L, int l, const TrackPoin
 
 FindResult ObjectFinder::find(const cv::Mat& image) const { return find(image, cv::Mat()); }
 
-FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
+FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyRegion empty) const {
     const auto t0 = Clock::now();
     FindResult result;
     const cv::Mat grey = toGrey8(image, "ObjectFinder::find");
@@ -341,7 +341,7 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi) const {
         throw std::invalid_argument(
             "ObjectFinder::find: the region of interest must be an 8-bit "
             "mask of the image's size");
-    const cv::Mat roiMask = beltRegionOr(roi, grey);
+    const cv::Mat roiMask = empty == EmptyRegion::FindTable ? beltRegionOr(roi, grey) : roi;
     int maxLevel = 1;
     for (const auto& m : models_) maxLevel = std::max(maxLevel, m->top);
     // The level images live on per thread: rebuilt in place, their buffers (about 6 MB at

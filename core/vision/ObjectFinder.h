@@ -61,11 +61,16 @@ class ObjectFinder {
 
     // Throws std::invalid_argument on an empty or unsupported image.
     FindResult find(const cv::Mat& image) const;
+    // What an empty region of interest means to find(): look for a light table in the image
+    // (vision/BeltRegion's beltRegionOr, the one rule), or the whole image, when the caller has
+    // looked already (PickPlanner segments with the same region).
+    enum class EmptyRegion { FindTable, WholeImage };
     // Only inside a region of interest: `roi` is CV_8U of the image's size, non-zero inside (the
-    // belt or table); empty = the whole image. Segmentation, search and scoring ignore what lies
+    // belt or table); empty: see EmptyRegion. Segmentation, search and scoring ignore what lies
     // outside, so the dark surroundings of a light table are neither belt nor part. Throws
     // std::invalid_argument when the roi has another size or type.
-    FindResult find(const cv::Mat& image, const cv::Mat& roi) const;
+    FindResult find(const cv::Mat& image, const cv::Mat& roi,
+                    EmptyRegion empty = EmptyRegion::FindTable) const;
 
     const FinderSettings& settings() const { return settings_; }
 

@@ -298,6 +298,23 @@ class RealPhotoTest : public QObject {
         QVERIFY2(m.lowest_score >= 0.78, "a blade found only just above the threshold");
     }
 
+    // With no region of interest the finder looks for the table itself (the one rule,
+    // beltRegionOr); told that the caller has looked already (EmptyRegion::WholeImage, as
+    // PickPlanner does after segmenting), it searches the whole view as given, the dark frame
+    // and the room included, and the blades are not all found.
+    void find_lightTableNoRegion_tableFoundUnlessToldTheWholeImage() {
+        const LightTable table = lightTable();
+        if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
+        const BladeMatch byItself = matchBlades(table, table.finder.find(table.image, cv::Mat()));
+        const BladeMatch whole = matchBlades(
+            table, table.finder.find(table.image, cv::Mat(),
+                                     ObjectFinder::EmptyRegion::WholeImage));
+        qInfo("table found by itself: %d blades; the whole image: %d", byItself.matched,
+              whole.matched);
+        QCOMPARE(byItself.matched, int(table.truth["parts"].size()));
+        QVERIFY(whole.matched < byItself.matched);
+    }
+
     // The light table photographed out of focus or while moving: trained on the sharp photograph,
     // every blade is still found in the blurred one. The edge thresholds follow the parts' blurred
     // edges down (vision/EdgeSharpness); at their shares of the contrast the 11 px blurs across
