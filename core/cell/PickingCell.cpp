@@ -244,6 +244,20 @@ RunReport PickingCell::run(CellVision& vision) {
         cell_.camera.height * cell_.camera.mmPerPixelAt(cell_.table_z) / 2;
     const double view_centre_along =
         conveyor.along(cell_.camera.X_base_cam.translation().head<2>());
+    // What the true camera sees of the belt, along it (its image corners on the table): the
+    // scene rendered for an image (the controller's view above is where it believes it looks).
+    const std::pair<double, double> true_view_along = [&] {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Eigen::Vector2d& uv :
+             {Eigen::Vector2d(0, 0), Eigen::Vector2d(true_camera.width, 0),
+              Eigen::Vector2d(0, true_camera.height),
+              Eigen::Vector2d(true_camera.width, true_camera.height)}) {
+            const double s = conveyor.along(true_camera.backProject(uv, cell_.table_z).head<2>());
+            lo = std::min(lo, s);
+            hi = std::max(hi, s);
+        }
+        return std::make_pair(lo, hi);
+    }();
     std::vector<OverBelt> over_belt;
     double grasp_err_sum = 0;
     int grasps = 0, converged = 0;
@@ -294,8 +308,7 @@ RunReport PickingCell::run(CellVision& vision) {
     };
 
     auto processImage = [&](int k, double t) {
-        Scene scene =
-            sceneAt(t, view_centre_along - half_view_along, view_centre_along + half_view_along);
+        Scene scene = sceneAt(t, true_view_along.first, true_view_along.second);
         for (const OverBelt& ob : over_belt)
             if (t >= ob.t0 && t <= ob.t1)
                 scene.fingers.insert(scene.fingers.end(), ob.fingers.begin(), ob.fingers.end());
