@@ -13,7 +13,7 @@ class RunWorldErrorsTest : public QObject {
         VG_OK(exact, base);
         const QStringList with_errors =
             base + QStringList{"--camera-error", "2,0,0,0,0,0", "--focal-error", "0.5",
-                               "--robot-error", "0,0.5,0,0"};
+                               "--robot-error",  "0,0.5,0,0"};
         VG_OK(moved, with_errors);
         const nlohmann::json a = nlohmann::json::parse(exact.out.toStdString());
         const nlohmann::json b = nlohmann::json::parse(moved.out.toStdString());

@@ -3,7 +3,6 @@
 // it should -- EOL carries calibration and arm errors into the grasp, ECL cancels them -- with
 // figures that could come out otherwise: nothing here is true by construction.
 #include <QtTest>
-
 #include <cmath>
 
 #include "cell/PickingCell.h"
@@ -90,8 +89,8 @@ class WorldErrorsTest : public QObject {
         // Both structures as built: the grasp error of vision and servo alone.
         QTest::newRow("no error") << CameraError{} << RobotError{} << 0.0 << 0.1 << 0.0 << 0.3;
         // to.cam's translation is in EOL's grasp one for one; ECL sees part and tool alike.
-        QTest::newRow("camera moved 2 mm") << cam({2, 0, 0, 0, 0, 0}) << RobotError{} << 1.8 << 2.2
-                                           << 0.0 << 0.3;
+        QTest::newRow("camera moved 2 mm")
+            << cam({2, 0, 0, 0, 0, 0}) << RobotError{} << 1.8 << 2.2 << 0.0 << 0.3;
         // A 1-degree tilt moves the view by the height times tan(1 deg) (14 mm): ECL keeps only
         // the parallax between the part's face and the fingertips' height.
         QTest::newRow("camera tilted 1 deg")
@@ -118,8 +117,8 @@ class WorldErrorsTest : public QObject {
         QFETCH(double, ecl_hi);
         const RunReport eol = runWith(ServoStructure::EndpointOpenLoop, camera, robot);
         const RunReport ecl = runWith(ServoStructure::EndpointClosedLoop, camera, robot);
-        qInfo("EOL %.3f mm mean (%d picked), ECL %.3f mm mean (%d picked)",
-              eol.grasp_error_mean_mm, eol.picked, ecl.grasp_error_mean_mm, ecl.picked);
+        qInfo("EOL %.3f mm mean (%d picked), ECL %.3f mm mean (%d picked)", eol.grasp_error_mean_mm,
+              eol.picked, ecl.grasp_error_mean_mm, ecl.picked);
         QVERIFY(eol.parts_seen > 0 && ecl.parts_seen > 0);
         QVERIFY2(eol.grasp_error_mean_mm >= eol_lo && eol.grasp_error_mean_mm <= eol_hi,
                  qPrintable(QString("EOL %1 mm").arg(eol.grasp_error_mean_mm)));

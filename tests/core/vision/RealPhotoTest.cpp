@@ -307,8 +307,8 @@ class RealPhotoTest : public QObject {
         if (table.image.empty()) QSKIP("opencv-doc's pca_test1.jpg is not installed");
         const BladeMatch byItself = matchBlades(table, table.finder.find(table.image, cv::Mat()));
         const BladeMatch whole = matchBlades(
-            table, table.finder.find(table.image, cv::Mat(),
-                                     ObjectFinder::EmptyRegion::WholeImage));
+            table,
+            table.finder.find(table.image, cv::Mat(), ObjectFinder::EmptyRegion::WholeImage));
         qInfo("table found by itself: %d blades; the whole image: %d", byItself.matched,
               whole.matched);
         QCOMPARE(byItself.matched, int(table.truth["parts"].size()));
