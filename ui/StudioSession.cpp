@@ -278,9 +278,11 @@ void StudioSession::refreshImage() {
         const Segmentation seg = Segmenter().segment(img, roiMaskFor(calib_, img.size()));
         mask_ = seg.mask;
         normalized_ = seg.normalized;
+        edge_share_ = seg.edge_share;
     } catch (const std::exception& e) {
         mask_ = cv::Mat::zeros(img.size(), CV_8UC1);
         normalized_ = cv::Mat::zeros(img.size(), CV_32FC1);
+        edge_share_ = 1;
         emit message(tr("Segmentation failed: %1").arg(e.what()));
     }
     emit imageChanged();
@@ -536,7 +538,8 @@ void StudioSession::refreshClearGrip() {
         const Grip grip = gripFrom(gripper_, teach.gs);
         const Location X_vis_obj = teachObjectFrame(teach.gs, p_vis_C);
         const auto quads = projectFingers(fingerprintsInVis(grip, X_vis_obj), calib_);
-        const ClearGripImage cgi(mask_, roiMaskFor(calib_, mask_.size()), calib_.mmPerPixel());
+        const ClearGripImage cgi(mask_, roiMaskFor(calib_, mask_.size()), calib_.mmPerPixel(),
+                                 edge_share_);
         const GripClearance gc = clearGripTest(cgi, grip, quads);
         for (size_t i = 0; i < gc.fingers.size(); ++i) {
             FingerCheck f;

@@ -187,6 +187,7 @@ void StudioSession::planRealFrame() {
             const Segmentation seg = Segmenter().segment(real_grey_, beltRegionOr(roi, real_grey_));
             mask_ = seg.mask;
             normalized_ = seg.normalized;
+            edge_share_ = seg.edge_share;
             return;
         }
         // Every class is installed, as `visguide locate` does: a class trained from this image
@@ -197,6 +198,7 @@ void StudioSession::planRealFrame() {
         const PickPlan plan = planner_->plan(real_grey_, roi);
         mask_ = plan.segmentation.mask;
         normalized_ = plan.segmentation.normalized;
+        edge_share_ = plan.segmentation.edge_share;
         for (const InstancePlan& ip : plan.instances) {
             run_.push_back(StudioPicking::toRunInstance(ip));
             if (ip.chosen < 0) continue;

@@ -36,7 +36,7 @@ std::optional<ClearGripImage> ClearGripWindow::prepare(const cv::Mat& image, con
     const cv::Rect roi = window(inst, reach_mm, image.size());
     if (roi.empty()) return std::nullopt;
     return ClearGripImage::ofWindow(segmenter_.maskInWindow(image, belt, roi), roi.tl(),
-                                    calib_.mmPerPixel());
+                                    calib_.mmPerPixel(), maskEdgeShare(belt));
 }
 
 }  // namespace visguide

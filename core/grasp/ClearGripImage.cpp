@@ -10,12 +10,19 @@
 namespace visguide {
 namespace {
 
-// How far (px) a part may reach from the centre of a solid foreground pixel: the pixel's own
-// half diagonal (0.71) and what a neighbouring pixel the mask calls belt may still hold of the
-// part. The segmentation's threshold is capped at 30% of the part level (vision/Segmenter.h),
-// so such a pixel holds less than 30% of part: at most a corner triangle reaching 0.55 px from
-// its corner. The clearance is measured to that reach, so it is never optimistic.
-constexpr double kPartReachPx = 1.25;
+// The share of a part the segmenter's threshold cap lets a belt pixel hold (vision/Segmenter.h),
+// the mask-only constructor's assumption.
+constexpr double kCappedEdgeShare = 0.3;
+
+// How far (px) a part may reach from the centre of the nearest solid foreground pixel, when a
+// pixel the mask calls belt may hold up to `edge_share` of its area in part: the part's edge runs
+// through pixels the mask drops, and a corner of the part pokes furthest past them. For straight
+// edges and corners of 90 degrees or wider the reach, found by brute force over corner positions
+// and headings, is 1.18 px at a share of 0.2, 1.27 at 0.3 (the segmenter's cap), 1.49 at 0.5,
+// 2.09 at 0.9: under this line by 0.04 px or more. A sharper corner reaches further (60 degrees:
+// 1.57 px at 0.3). The clearance is measured to that reach, so it is never optimistic.
+double reachBeyondMaskPx(double edge_share) { return 1.1 + 1.2 * edge_share; }
+
 // Spacing (px) of the samples along a free window's outline; the distance field is 1-Lipschitz,
 // so the outline's true minimum is at most half of it below the samples'.
 constexpr double kOutlineStepPx = 0.25;
@@ -57,10 +64,10 @@ bool rowSpan(const FingerQuad& q, double v, double& u_lo, double& u_hi) {
 }  // namespace
 
 ClearGripImage::ClearGripImage(const cv::Mat& mask, double mm_per_px, ClearGripTolerance tolerance)
-    : ClearGripImage(mask, cv::Mat(), mm_per_px, tolerance) {}
+    : ClearGripImage(mask, cv::Mat(), mm_per_px, kCappedEdgeShare, tolerance) {}
 
 ClearGripImage::ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px,
-                               ClearGripTolerance tolerance)
+                               double edge_share, ClearGripTolerance tolerance)
     : mm_per_px_(mm_per_px), tolerance_(tolerance) {
     if (mask.empty()) throw std::invalid_argument("ClearGripImage: the background mask is empty");
     if (mask.type() != CV_8UC1) {
@@ -74,6 +81,12 @@ ClearGripImage::ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double m
         msg << "ClearGripImage: mm per pixel must be positive and finite, got " << mm_per_px;
         throw std::invalid_argument(msg.str());
     }
+    if (!(edge_share > 0 && edge_share <= 1)) {
+        std::ostringstream msg;
+        msg << "ClearGripImage: the mask's edge share must be in (0, 1], got " << edge_share;
+        throw std::invalid_argument(msg.str());
+    }
+    part_reach_px_ = reachBeyondMaskPx(edge_share);
     if (tolerance.max_noise_pixels < 0) {
         std::ostringstream msg;
         msg << "ClearGripImage: max_noise_pixels must be >= 0, got " << tolerance.max_noise_pixels;
@@ -113,8 +126,9 @@ ClearGripImage::ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double m
 }
 
 ClearGripImage ClearGripImage::ofWindow(const cv::Mat& window_mask, cv::Point origin,
-                                        double mm_per_px, ClearGripTolerance tolerance) {
-    ClearGripImage out(window_mask, mm_per_px, tolerance);
+                                        double mm_per_px, double edge_share,
+                                        ClearGripTolerance tolerance) {
+    ClearGripImage out(window_mask, cv::Mat(), mm_per_px, edge_share, tolerance);
     out.origin_ = origin;
     return out;
 }
@@ -204,12 +218,12 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
             best = std::min(best, distanceToSolidAt(p.x(), p.y()));
         }
     }
-    double reach = kPartReachPx + kOutlineStepPx / 2 + kInterpolationSlackPx;
+    double reach = part_reach_px_ + kOutlineStepPx / 2 + kInterpolationSlackPx;
     // A window cut by the image border has part of its in-image outline along the border, not
     // on the quad's edges: take the nearest of its pixel centres as well (any point of the
     // window lies within half a pixel diagonal of one).
     if (!r.visible) {
-        reach = std::max(reach, kPartReachPx + M_SQRT1_2);
+        reach = std::max(reach, part_reach_px_ + M_SQRT1_2);
         for (int v = row_lo; v <= row_hi; ++v) {
             double lo, hi;
             if (!rowSpan(quad, v, lo, hi)) continue;

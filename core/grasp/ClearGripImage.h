@@ -29,26 +29,32 @@ struct ClearGripTolerance {
 class ClearGripImage {
   public:
     // mask: CV_8U, one channel, nonzero (255) = foreground part, 0 = background, as vision
-    // segments it. mm_per_px: the calibration's scale (Calibration::mmPerPixel()). Throws
+    // segments it, thresholded at 30% of the part level (the segmenter's cap, noise aside).
+    // mm_per_px: the calibration's scale (Calibration::mmPerPixel()). Throws
     // std::invalid_argument naming what is wrong with either.
     ClearGripImage(const cv::Mat& mask, double mm_per_px, ClearGripTolerance tolerance = {});
-    // The same inside a region of interest: `roi` CV_8U of the mask's size, non-zero inside
-    // (empty = the whole image). Outside it nothing is seen: a finger window reaching outside is
-    // not visible (as one cut by the image border: the grip's viewing rule decides) and only its
-    // pixels inside are counted. As beyond the image border, a part outside is not seen.
-    ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px,
+    // The same for a mask whose belt pixels may hold up to `edge_share` of a part's area
+    // (vision's maskEdgeShare of the frame, in (0, 1]), inside a region of interest: `roi` CV_8U
+    // of the mask's size, non-zero inside (empty = the whole image). Outside it nothing is seen:
+    // a finger window reaching outside is not visible (as one cut by the image border: the
+    // grip's viewing rule decides) and only its pixels inside are counted. As beyond the image
+    // border, a part outside is not seen.
+    ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px, double edge_share,
                    ClearGripTolerance tolerance = {});
     // The mask of a window of the image whose top-left pixel is `origin` in the image: finger
     // windows are still given in the image's pixels. Outside the window nothing is seen (as
     // beyond the image border), so the window must hold every finger position tested.
     static ClearGripImage ofWindow(const cv::Mat& window_mask, cv::Point origin, double mm_per_px,
-                                   ClearGripTolerance tolerance = {});
+                                   double edge_share, ClearGripTolerance tolerance = {});
 
     int width() const { return width_; }  // of the mask (the window's, for a window)
     int height() const { return height_; }
     cv::Point origin() const { return origin_; }  // the mask's top-left pixel in the image
     double mmPerPixel() const { return mm_per_px_; }
     const ClearGripTolerance& tolerance() const { return tolerance_; }
+    // How far (px) a part may reach from the centre of a solid foreground pixel: the clearance
+    // of a free finger is measured to it (see reachBeyondMaskPx in the .cpp).
+    double partReachPx() const { return part_reach_px_; }
 
     // Counts, visibility and clearance of one finger window. `clear` is left false: the
     // decision needs the grip's safety margin and viewing rule (clearGripTest).
@@ -65,6 +71,7 @@ class ClearGripImage {
     cv::Point origin_{0, 0};
     double mm_per_px_ = 0;
     ClearGripTolerance tolerance_;
+    double part_reach_px_ = 0;
     cv::Mat solid_;               // CV_8U, 1 at solid foreground pixels
     std::vector<int> fg_prefix_;  // per row: (width + 1) running counts
     std::vector<int> solid_prefix_;

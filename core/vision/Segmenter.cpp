@@ -480,8 +480,18 @@ Segmentation Segmenter::segment(const cv::Mat& image, const cv::Mat& roi) const 
     out.belt_clipped_fraction =
         belt_pixels > 0 ? static_cast<double>(belt_clipped) / static_cast<double>(belt_pixels) : 0;
     out.threshold = belt.empty_scene ? belt.threshold : belt.threshold / belt.part_contrast;
+    out.edge_share = maskEdgeShare(belt);
     if (!roi.empty()) out.mask.setTo(0, roi == 0);
     return out;
+}
+
+double maskEdgeShare(const BeltModel& belt) {
+    if (belt.empty_scene || !(belt.part_contrast > 0)) return 1;
+    // Half a grey level at least: the robust sigma reads 0 on a belt so clean that most of its
+    // pixels round to one grey level, and the rounding alone moves a pixel that far.
+    const double half_grey = belt.background_level > 0 ? 0.5 / belt.background_level : 0;
+    const double noise = std::max(belt.noise_sigma, half_grey);
+    return std::min(1.0, (belt.threshold + 3 * noise) / belt.part_contrast);
 }
 
 cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt,

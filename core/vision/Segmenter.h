@@ -58,6 +58,8 @@ struct Segmentation {
     // or >= kClippedGrey): there a part's highlight or shadow cannot be told from belt, so the
     // exposure should be changed when this is more than a few percent.
     double belt_clipped_fraction = 0;
+    // maskEdgeShare of this frame's belt model: a pixel the mask calls belt holds less of a part.
+    double edge_share = 1;
 };
 // Grey levels at or above this are taken as clipped by the camera.
 constexpr int kClippedGrey = 250;
@@ -100,6 +102,14 @@ class Segmenter {
     cv::Mat reference_small_;  // the reference at modelSize, made once
     double reference_mean_ = 0;
 };
+
+// The share of a part's area a pixel may hold and still be called belt by a mask thresholded with
+// `belt` (noise included, to 3 sigma): the threshold plus three noise sigmas (half a grey level
+// at least), over the part level. The clear-grip test (grasp/ClearGripImage) takes how far a part
+// may reach beyond the mask from it. At most a little over the 30% cap on a clean frame; more
+// where the noise floor sets the threshold (a low-contrast, noisy frame). 1 (unknown, the worst)
+// when no part stands out of the belt.
+double maskEdgeShare(const BeltModel& belt);
 
 // toGreyImage8 (vision/GreyImage.h, the one conversion rule) with `who` leading the message of
 // the std::invalid_argument it throws.

@@ -93,11 +93,14 @@ class ClearGripTestTest : public QObject {
         QTest::addColumn<double>("expected_mm");
         QTest::addColumn<int>("fg");
         // Foreground block: columns 100..119, rows 100..119. A free window's clearance is its
-        // distance to the nearest fg centre less the part's reach from it (1.25 px), the
-        // outline's sampling (0.125) and the interpolation's slack (0.25): 1.625 px in all.
-        // Window from u = 130: nearest fg centre 11 px: 9.375 px.
-        QTest::newRow("free, 11 px between centres") << 130.0 << 140.0 << 9.375 * kMmPerPx << 0;
-        QTest::newRow("free, 3 px between centres") << 122.0 << 140.0 << 1.375 * kMmPerPx << 0;
+        // distance to the nearest fg centre less the part's reach from it (1.46 px for a mask at
+        // the 30% cap), the outline's sampling (0.125) and the interpolation's slack (0.25):
+        // 1.835 px in all. Window from u = 130: nearest fg centre 11 px: 9.165 px.
+        const double less = 1.1 + 1.2 * 0.3 + 0.375;
+        QTest::newRow("free, 11 px between centres") << 130.0 << 140.0 << (11 - less) * kMmPerPx
+                                                     << 0;
+        QTest::newRow("free, 3 px between centres") << 122.0 << 140.0 << (3 - less) * kMmPerPx
+                                                    << 0;
         // Window over columns 115..119 (5 of them, rows 100..119 = 20): the deepest covered
         // centre is 5 px from the block's background.
         QTest::newRow("overlap 5 columns") << 115.0 << 125.0 << -5.0 * kMmPerPx << 100;
@@ -121,21 +124,27 @@ class ClearGripTestTest : public QObject {
     }
 
     // A neighbour's edge at any sub-pixel position and direction, masked as the segmentation
-    // does at its worst (a pixel is foreground when more than 30% of it is part: the threshold's
-    // cap, vision/Segmenter.h), and a finger beside it at any sub-pixel gap (negative: over it):
-    // the clearance never exceeds the true gap, so at a margin of 0 a finger over the part by
-    // any fraction of a pixel is never clear; and it is at most 2.5 px below it, so a finger
-    // 3 px away is clear. (At half a pixel of reach, as before, a finger 0.15 px over an edge
-    // along the columns read +0.15 px.)
+    // does at its worst (a pixel is foreground when more than `share` of it is part: 30% is the
+    // threshold's cap, vision/Segmenter.h; more on a noisy low-contrast frame, whose mask edge
+    // share the image is given), and a finger beside it at any sub-pixel gap (negative: over
+    // it): the clearance never exceeds the true gap, so at a margin of 0 a finger over the part
+    // by any fraction of a pixel is never clear; and up to a share of half it is at most 2.5 px
+    // below it, so a finger 3 px away is clear. (At half a pixel of reach, as before, a finger
+    // 0.15 px over an edge along the columns read +0.15 px.)
     void clearance_subPixelEdges_neverOptimistic_data() {
         QTest::addColumn<double>("edge_deg");  // the edge's normal, from +u
-        QTest::newRow("along the columns") << 0.0;
-        QTest::newRow("30 degrees") << 30.0;
-        QTest::newRow("diagonal") << 45.0;
+        QTest::addColumn<double>("share");
+        for (double share : {0.3, 0.45, 0.7}) {
+            const QByteArray s = QByteArray::number(share);
+            QTest::newRow("along the columns, " + s) << 0.0 << share;
+            QTest::newRow("30 degrees, " + s) << 30.0 << share;
+            QTest::newRow("diagonal, " + s) << 45.0 << share;
+        }
     }
     void clearance_subPixelEdges_neverOptimistic() {
         QFETCH(double, edge_deg);
-        constexpr double kCap = 0.3;
+        QFETCH(double, share);
+        const double kCap = share;
         constexpr int kSub = 8;  // subsamples per pixel side for the coverage
         const Eigen::Vector2d n(std::cos(edge_deg * M_PI / 180), std::sin(edge_deg * M_PI / 180));
         const Eigen::Vector2d t(-n.y(), n.x());
@@ -143,7 +152,7 @@ class ClearGripTestTest : public QObject {
         int checked = 0;
         for (int e = 0; e < 10; ++e) {
             const double edge = 0.1 * e + 0.05;  // the part: (p - o) . n < edge
-            cv::Mat mask = emptyMask();
+            cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
             for (int v = 260; v < 340; ++v)
                 for (int u = 260; u < 340; ++u) {
                     int inside = 0;
@@ -156,7 +165,7 @@ class ClearGripTestTest : public QObject {
                         }
                     if (inside > kCap * kSub * kSub) mask.at<uchar>(v, u) = 255;
                 }
-            const ClearGripImage image(mask, kMmPerPx);
+            const ClearGripImage image(mask, cv::Mat(), kMmPerPx, share);
             for (int g = -4; g <= 20; ++g) {
                 const double gap = 0.15 * g;
                 const Eigen::Vector2d a = o + (edge + gap) * n - 10 * t;
@@ -168,12 +177,63 @@ class ClearGripTestTest : public QObject {
                                         .arg(edge)
                                         .arg(gap)
                                         .arg(clearance_px)));
-                if (g == 20) QVERIFY(clearance_px >= 0.5);
+                if (g == 20 && share <= 0.5) QVERIFY(clearance_px >= 0.5);
                 if (gap <= 0) QVERIFY(clearance_px < 0);
                 ++checked;
             }
         }
         QCOMPARE(checked, 250);
+    }
+
+    // The same at a right-angled corner of a part, at random sub-pixel positions and headings,
+    // with a finger's corner facing it along its bisector: a corner pokes further past the
+    // pixels the mask drops than an edge does (at a share of 0.7, 1.77 px from the nearest
+    // solid centre), and two corners meet at that distance, not at its projection.
+    void clearance_subPixelCorners_neverOptimistic() {
+        constexpr int kSub = 8;
+        std::mt19937 rng(20261221);
+        std::uniform_real_distribution<double> unit(0, 1);
+        int checked = 0;
+        for (double share : {0.3, 0.5, 0.7, 0.9}) {
+            for (int trial = 0; trial < 50; ++trial) {
+                const Eigen::Vector2d apex(300 + unit(rng), 300 + unit(rng));
+                const double heading = 2 * M_PI * unit(rng);
+                const Eigen::Vector2d out(std::cos(heading), std::sin(heading));  // the bisector
+                const Eigen::Vector2d side(-out.y(), out.x());
+                const Eigen::Vector2d e1 = -(out + side) / std::sqrt(2.0);  // the part's sides
+                const Eigen::Vector2d e2 = -(out - side) / std::sqrt(2.0);
+                cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
+                for (int v = 285; v < 317; ++v)
+                    for (int u = 285; u < 317; ++u) {
+                        int inside = 0;
+                        for (int i = 0; i < kSub; ++i)
+                            for (int j = 0; j < kSub; ++j) {
+                                const Eigen::Vector2d p(u - 0.5 + (i + 0.5) / kSub,
+                                                        v - 0.5 + (j + 0.5) / kSub);
+                                const double x = (p - apex).dot(e1), y = (p - apex).dot(e2);
+                                inside += x > 0 && y > 0 && x < 12 && y < 12;
+                            }
+                        if (inside > share * kSub * kSub) mask.at<uchar>(v, u) = 255;
+                    }
+                const ClearGripImage image(mask, cv::Mat(), kMmPerPx, share);
+                for (int g = -2; g <= 12; ++g) {
+                    const double gap = 0.15 * g;
+                    const Eigen::Vector2d a = apex + gap * out;  // the finger's corner
+                    const FingerQuad window{{a, a - 8 * e1, a - 8 * (e1 + e2), a - 8 * e2}};
+                    const double clearance_px =
+                        image.measureFinger(window).clearance_mm / kMmPerPx;
+                    QVERIFY2(clearance_px <= gap + 1e-9,
+                             qPrintable(QString("share %1, heading %2: gap %3, clearance %4 px")
+                                            .arg(share)
+                                            .arg(heading)
+                                            .arg(gap)
+                                            .arg(clearance_px)));
+                    if (gap <= 0) QVERIFY(clearance_px < 0);
+                    ++checked;
+                }
+            }
+        }
+        QCOMPARE(checked, 4 * 50 * 15);
     }
 
     void counts_matchBruteForceOverRandomWindows() {
@@ -412,7 +472,7 @@ class ClearGripTestTest : public QObject {
         // A part outside the region of interest, under finger 0: not seen.
         cv::Mat mask_with_outside = mask.clone();
         mask_with_outside.rowRange(0, int(v_cut) - 2).setTo(255);
-        const ClearGripImage image(mask_with_outside, roi, calib.mmPerPixel());
+        const ClearGripImage image(mask_with_outside, roi, calib.mmPerPixel(), 0.3);
         GripClearance g = clearGripTest(image, calib, grip, kC, 0);
         QVERIFY(!g.fingers[size_t(outside_finger)].visible);
         QVERIFY(g.fingers[size_t(1 - outside_finger)].visible);
@@ -426,7 +486,7 @@ class ClearGripTestTest : public QObject {
         g = clearGripTest(image, calib, grip, kC, 0);
         QVERIFY2(g.clear, g.reason.c_str());
         // A roi of the wrong size is refused.
-        QVERIFY_EXCEPTION_THROWN(ClearGripImage(mask, cv::Mat::zeros(10, 10, CV_8U), 0.25),
+        QVERIFY_EXCEPTION_THROWN(ClearGripImage(mask, cv::Mat::zeros(10, 10, CV_8U), 0.25, 0.3),
                                  std::invalid_argument);
     }
 

@@ -150,7 +150,7 @@ class GripChoiceTest : public QObject {
                 cv::Rect(int(uv.x()) - half, int(uv.y()) - half, 2 * half + 1, 2 * half + 1) &
                 cv::Rect(0, 0, 1280, 1024);
             const ClearGripImage window =
-                ClearGripImage::ofWindow(mask(win).clone(), win.tl(), kMmPerPx);
+                ClearGripImage::ofWindow(mask(win).clone(), win.tl(), kMmPerPx, 0.3);
             Grip middle = endGrip();
             middle.gs.x_off = 0;
             const MultipleFingerprintModel grips{endGrip(), middle};

@@ -37,6 +37,32 @@ cv::Mat synthetic(double belt, double part, double gradient, unsigned seed, bool
     return out;
 }
 
+// A belt at 100 grey with a part block at 130 (contrast 0.3) and, along its right edge, one
+// column per entry of `coverages` (from x = kStripX on, rows kStripTop to kStripBottom) holding
+// that share of a part's area, Gaussian noise of `sigma` grey.
+constexpr int kStripX = 320, kStripTop = 100, kStripBottom = 400;
+cv::Mat edgeStrips(const std::vector<double>& coverages, double sigma, unsigned seed) {
+    cv::Mat img(512, 640, CV_32F, cv::Scalar(100));
+    img(cv::Range(kStripTop, kStripBottom), cv::Range(200, kStripX)).setTo(130);
+    for (size_t i = 0; i < coverages.size(); ++i)
+        img(cv::Range(kStripTop, kStripBottom), cv::Range(kStripX + int(i), kStripX + int(i) + 1))
+            .setTo(100 + 30 * coverages[i]);
+    cv::Mat noise(img.size(), CV_32F);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+    img += noise;
+    cv::Mat out;
+    img.convertTo(out, CV_8U);
+    return out;
+}
+
+// The share of column `i` of edgeStrips the mask calls part.
+double partShareOfStrip(const Segmentation& seg, int i) {
+    const cv::Mat column =
+        seg.mask(cv::Range(kStripTop, kStripBottom), cv::Range(kStripX + i, kStripX + i + 1));
+    return cv::countNonZero(column) / double(kStripBottom - kStripTop);
+}
+
 std::vector<cv::Rect> windows(const cv::Size& size) {
     std::vector<cv::Rect> out = {cv::Rect(0, 0, size.width, size.height), cv::Rect(0, 0, 1, 1),
                                  cv::Rect(size.width - 1, size.height - 1, 1, 1)};
@@ -139,6 +165,41 @@ class SegmenterTest : public QObject {
         const Segmentation left = segmenter.segment(synthetic(255, 60, 0.1, 3), roi);
         QVERIFY2(left.belt_clipped_fraction < 0.01,
                  qPrintable(QString::number(left.belt_clipped_fraction)));
+    }
+
+    // The edge share says how much of a part a pixel the mask calls belt may hold: a pixel
+    // covered by that share or more is part (to 3 sigma of noise). On a clean frame it is at
+    // most a little over the 30% cap (a clean belt: the noise a quantised image hides from the
+    // robust sigma included); on a noisy low-contrast one the noise floor sets the threshold, and
+    // a pixel 40% covered -- part by the cap's rule -- is often called belt.
+    void edgeShare_boundsWhatTheMaskCallsBelt() {
+        const Segmenter segmenter;
+        std::vector<double> coverages;  // 5% .. 95%, one column each
+        for (int c = 5; c <= 95; ++c) coverages.push_back(c / 100.0);
+        for (double sigma : {0.5, 2.5}) {
+            const cv::Mat frame = edgeStrips(coverages, sigma, 11);
+            const Segmentation seg = segmenter.segment(frame);
+            const double share = seg.edge_share;
+            QCOMPARE(share, maskEdgeShare(segmenter.fitBelt(frame)));
+            for (size_t i = 0; i < coverages.size(); ++i) {
+                if (coverages[i] < share) continue;
+                QVERIFY2(partShareOfStrip(seg, int(i)) >= 0.98,
+                         qPrintable(QString("sigma %1: share %2, a pixel %3 covered is part %4")
+                                        .arg(sigma)
+                                        .arg(share)
+                                        .arg(coverages[i])
+                                        .arg(partShareOfStrip(seg, int(i)))));
+            }
+            if (sigma < 1) {
+                QVERIFY2(share < 0.4, qPrintable(QString::number(share)));
+            } else {
+                QVERIFY2(share > 0.5 && share < 0.75, qPrintable(QString::number(share)));
+                QVERIFY2(partShareOfStrip(seg, 40 - 5) < 0.9,
+                         qPrintable(QString::number(partShareOfStrip(seg, 40 - 5))));
+            }
+        }
+        // Nothing stands out of an empty belt: the share is unknown, so the worst.
+        QCOMPARE(segmenter.segment(synthetic(150, 60, 0.1, 4, true)).edge_share, 1.0);
     }
 
     void maskInWindow_badArguments_throw() {
