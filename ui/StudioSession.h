@@ -305,8 +305,8 @@ class StudioSession : public QObject {
     QUndoStack* undo_;
     Calibration calib_;
     QImage image_;
-    cv::Mat mask_;        // segmentation of the current image, 255 = part
-    cv::Mat normalized_;  // its flattened image (0 belt, ~1 part), for coverage-weighted blobs
+    cv::Mat mask_;           // segmentation of the current image, 255 = part
+    cv::Mat normalized_;     // its flattened image (0 belt, ~1 part), for coverage-weighted blobs
     double edge_share_ = 1;  // of a part a pixel of mask_'s belt may hold (maskEdgeShare)
     GripperSettings gripper_;
     ClearGripState clear_;

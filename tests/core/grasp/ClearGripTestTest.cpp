@@ -97,10 +97,9 @@ class ClearGripTestTest : public QObject {
         // the 30% cap), the outline's sampling (0.125) and the interpolation's slack (0.25):
         // 1.835 px in all. Window from u = 130: nearest fg centre 11 px: 9.165 px.
         const double less = 1.1 + 1.2 * 0.3 + 0.375;
-        QTest::newRow("free, 11 px between centres") << 130.0 << 140.0 << (11 - less) * kMmPerPx
-                                                     << 0;
-        QTest::newRow("free, 3 px between centres") << 122.0 << 140.0 << (3 - less) * kMmPerPx
-                                                    << 0;
+        QTest::newRow("free, 11 px between centres")
+            << 130.0 << 140.0 << (11 - less) * kMmPerPx << 0;
+        QTest::newRow("free, 3 px between centres") << 122.0 << 140.0 << (3 - less) * kMmPerPx << 0;
         // Window over columns 115..119 (5 of them, rows 100..119 = 20): the deepest covered
         // centre is 5 px from the block's background.
         QTest::newRow("overlap 5 columns") << 115.0 << 125.0 << -5.0 * kMmPerPx << 100;
@@ -151,7 +150,7 @@ class ClearGripTestTest : public QObject {
         const Eigen::Vector2d o(300, 300);
         int checked = 0;
         for (int e = 0; e < 10; ++e) {
-            const double edge = 0.1 * e + 0.05;  // the part: (p - o) . n < edge
+            const double edge = 0.1 * e + 0.05;              // the part: (p - o) . n < edge
             cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
             for (int v = 260; v < 340; ++v)
                 for (int u = 260; u < 340; ++u) {
@@ -220,8 +219,7 @@ class ClearGripTestTest : public QObject {
                     const double gap = 0.15 * g;
                     const Eigen::Vector2d a = apex + gap * out;  // the finger's corner
                     const FingerQuad window{{a, a - 8 * e1, a - 8 * (e1 + e2), a - 8 * e2}};
-                    const double clearance_px =
-                        image.measureFinger(window).clearance_mm / kMmPerPx;
+                    const double clearance_px = image.measureFinger(window).clearance_mm / kMmPerPx;
                     QVERIFY2(clearance_px <= gap + 1e-9,
                              qPrintable(QString("share %1, heading %2: gap %3, clearance %4 px")
                                             .arg(share)
