@@ -104,6 +104,15 @@ if(VISGUIDE_PCH AND VISGUIDE_BUILD_TESTS)
   endforeach()
 endif()
 
+# visguide_moc_without_pch(TARGET): AUTOMOC's mocs_compilation.cpp of TARGET compiles without the
+# precompiled header. It is empty for a test whose moc its .cpp includes, and loading the header
+# cost 2-6 s per such empty file (80 of them: a tenth of a clean build); a moc output that is not
+# empty includes the headers it needs itself.
+function(visguide_moc_without_pch target)
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${target}_autogen/mocs_compilation.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endfunction()
+
 # visguide_add_core_module(NAME SOURCES... DEPENDS deps...)
 # One static library per core/ folder (ViSP style); DEPENDS states what it may use.
 function(visguide_add_core_module name)
@@ -138,6 +147,7 @@ function(visguide_add_test name)
   else()
     visguide_use_pch(${name} visguide_test_pch_core)
   endif()
+  visguide_moc_without_pch(${name})
   add_test(NAME ${name} COMMAND ${name})
   # Qt Test's own watchdog (300 s per test function by default) would end a long data-driven
   # function on a loaded machine before CTest's limit: one limit, CTest's.
