@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "geometry/Location.h"
 
@@ -128,13 +129,30 @@ double boundaryDistance(const Polygon2d& a, const Polygon2d& b) {
     return best;
 }
 
+// The edges of `poly` (edge k runs from vertex k to k + 1) whose box comes within `margin` of
+// `other`: no other edge can lie closer than that to any edge inside `other`'s bounds.
+static std::vector<size_t> edgesNear(const Polygon2d& poly, const Bounds& other, double margin) {
+    std::vector<size_t> near;
+    for (size_t k = 0; k < poly.size(); ++k) {
+        const auto& p = poly[k];
+        const auto& q = poly[(k + 1) % poly.size()];
+        const Bounds edge{p.cwiseMin(q), p.cwiseMax(q)};
+        if (edge.overlaps(other, margin)) near.push_back(k);
+    }
+    return near;
+}
+
 bool closerThan(const Polygon2d& a, const Polygon2d& b, double gap_mm) {
     if (a.empty() || b.empty()) return false;
-    if (!bounds(a).overlaps(bounds(b), gap_mm)) return false;
-    for (size_t i = 0; i < a.size(); ++i) {
+    const Bounds bounds_a = bounds(a), bounds_b = bounds(b);
+    if (!bounds_a.overlaps(bounds_b, gap_mm)) return false;
+    // Only the edge pairs near the other polygon's bounds are compared: placing a touching part
+    // asks this some 200 times, for outlines of up to 96 edges that mostly face away.
+    const std::vector<size_t> near_b = edgesNear(b, bounds_a, gap_mm);
+    for (const size_t i : edgesNear(a, bounds_b, gap_mm)) {
         const auto& a1 = a[i];
         const auto& a2 = a[(i + 1) % a.size()];
-        for (size_t j = 0; j < b.size(); ++j) {
+        for (const size_t j : near_b) {
             const auto& b1 = b[j];
             const auto& b2 = b[(j + 1) % b.size()];
             if (boxGap(a1, a2, b1, b2) >= gap_mm) continue;

@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <random>
 
 #include "cell/Conveyor.h"
 #include "cell/FingerCollisionCheck.h"
@@ -53,6 +54,31 @@ private slots:
         const Polygon2d b = polygon::rectangle({dx, 0}, 0, dx == 0 ? 4 : 10, 10);
         QVERIFY(std::abs(polygon::distance(a, b) - expected) < 1e-9);
         QCOMPARE(polygon::intersects(a, b), expected == 0.0);
+    }
+
+    // closerThan (which compares only the edges near the other polygon's bounds) agrees with the
+    // exact distance for placed sample outlines at random poses, near contact included.
+    void closerThan_agreesWithTheDistance() {
+        std::mt19937 rng(17);
+        std::uniform_real_distribution<double> unit(0, 1);
+        const char* names[] = {"LIG", "TE", "COIN", "LA"};
+        int closer = 0, checked = 0;
+        for (int trial = 0; trial < 400; ++trial) {
+            const auto sa = samplePart(names[trial % 4]), sb = samplePart(names[(trial / 4) % 4]);
+            const Polygon2d a = polygon::placed(sa->outline, {0, 0, 360 * unit(rng)});
+            const double r = 45 * unit(rng), phi = 2 * M_PI * unit(rng);
+            const Polygon2d b = polygon::placed(
+                sb->outline, {r * std::cos(phi), r * std::sin(phi), 360 * unit(rng)});
+            const double d = polygon::distance(a, b);
+            for (double gap : {0.005, 0.5, 3.0}) {
+                if (std::abs(d - gap) < 1e-9) continue;  // on the edge of the test: either answer
+                QCOMPARE(polygon::closerThan(a, b, gap), d < gap);
+                closer += d < gap;
+                ++checked;
+            }
+        }
+        QVERIFY2(closer > checked / 10 && closer < checked * 9 / 10,
+                 qPrintable(QString("%1 of %2 closer").arg(closer).arg(checked)));
     }
 
     void collision_fingerOverNeighbour_isCollision_data() {
