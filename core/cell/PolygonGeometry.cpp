@@ -21,7 +21,8 @@ Polygon2d placed(const Polygon2d& local, const PlanarPose& pose, bool mirrored) 
     return out;
 }
 
-Polygon2d rectangle(const Eigen::Vector2d& centre, double heading_deg, double length, double width) {
+Polygon2d rectangle(const Eigen::Vector2d& centre, double heading_deg, double length,
+                    double width) {
     const Eigen::Vector2d ax(cosDeg(heading_deg), sinDeg(heading_deg));
     const Eigen::Vector2d ay(-ax.y(), ax.x());
     const Eigen::Vector2d hx = ax * (length / 2), hy = ay * (width / 2);

@@ -1,7 +1,6 @@
 // The cell's ground-truth geometry: finger collisions from the scene, the arrival stream, and
 // the tracker's prediction and association.
 #include <QtTest>
-
 #include <cmath>
 #include <random>
 
@@ -37,7 +36,7 @@ SceneFinger finger(double x, double y, double angle_deg, double bottom_z) {
 
 class CellGeometryTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void polygonDistance_data() {
         QTest::addColumn<double>("dx");
         QTest::addColumn<double>("expected");
@@ -167,7 +166,8 @@ private slots:
         }
         ArrivalConfig bad = cfg;
         bad.touching_share = 1.5;
-        QVERIFY_EXCEPTION_THROWN(PartArrivalGenerator(bad, conveyor, shapes), std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(PartArrivalGenerator(bad, conveyor, shapes),
+                                 std::invalid_argument);
     }
 
     void tracker_predictsWithTheBelt_andAssociatesSightings() {
