@@ -19,7 +19,7 @@ constexpr double kCappedEdgeShare = 0.3;
 // through pixels the mask drops, and a corner of the part pokes furthest past them. For straight
 // edges and corners of 90 degrees or wider the reach, found by brute force over corner positions
 // and headings, is 1.18 px at a share of 0.2, 1.27 at 0.3 (the segmenter's cap), 1.49 at 0.5,
-// 2.09 at 0.9: under this line by 0.04 px or more. A sharper corner reaches further (60 degrees:
+// 2.09 at 0.9: under this line by 0.09 px or more. A sharper corner reaches further (60 degrees:
 // 1.57 px at 0.3). The clearance is measured to that reach, so it is never optimistic.
 double reachBeyondMaskPx(double edge_share) { return 1.1 + 1.2 * edge_share; }
 

@@ -9,8 +9,9 @@ struct FingerClearance {
     double background_fraction = 1;  // 1 - foreground_pixels / pixels (1 when pixels == 0)
     // A lower bound of the distance from the window to the nearest part: to the nearest solid
     // (non-noise) foreground pixel centre, less how far a part may reach from one (its pixel and
-    // the under-30% share a belt pixel beside it may hold: 1.25 px), never optimistic, and
-    // pessimistic by up to about a pixel; so at a safety margin of 0 a clear finger overlaps no
+    // the share of a part a belt pixel beside it may hold, the mask's edge share: 1.46 px at the
+    // segmenter's 30% cap; ClearGripImage), never optimistic, and pessimistic by up to about a
+    // pixel and a half at the cap; so at a safety margin of 0 a clear finger overlaps no
     // part, not even by a fraction of a pixel. Negative when the window covers foreground: minus
     // the depth of the deepest covered pixel centre inside the foreground. +infinity when there
     // is no foreground in the image (or no part of the window in it).
