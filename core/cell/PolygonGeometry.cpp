@@ -91,6 +91,20 @@ double segmentDistance(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2,
     return std::min({pointSegmentDistance(p1, q1, q2), pointSegmentDistance(p2, q1, q2),
                      pointSegmentDistance(q1, p1, p2), pointSegmentDistance(q2, p1, p2)});
 }
+
+// The edges of `poly` (edge k runs from vertex k to k + 1) whose box comes within `margin` of
+// `other`: no other edge can lie closer than that to any edge inside `other`'s bounds.
+std::vector<size_t> edgesNear(const Polygon2d& poly, const Bounds& other, double margin) {
+    std::vector<size_t> near;
+    for (size_t k = 0; k < poly.size(); ++k) {
+        const auto& p = poly[k];
+        const auto& q = poly[(k + 1) % poly.size()];
+        const Bounds edge{p.cwiseMin(q), p.cwiseMax(q)};
+        if (edge.overlaps(other, margin)) near.push_back(k);
+    }
+    return near;
+}
+
 }  // namespace
 
 bool boundariesMeet(const Polygon2d& a, const Polygon2d& b) {
@@ -128,19 +142,6 @@ double boundaryDistance(const Polygon2d& a, const Polygon2d& b) {
         }
     }
     return best;
-}
-
-// The edges of `poly` (edge k runs from vertex k to k + 1) whose box comes within `margin` of
-// `other`: no other edge can lie closer than that to any edge inside `other`'s bounds.
-static std::vector<size_t> edgesNear(const Polygon2d& poly, const Bounds& other, double margin) {
-    std::vector<size_t> near;
-    for (size_t k = 0; k < poly.size(); ++k) {
-        const auto& p = poly[k];
-        const auto& q = poly[(k + 1) % poly.size()];
-        const Bounds edge{p.cwiseMin(q), p.cwiseMax(q)};
-        if (edge.overlaps(other, margin)) near.push_back(k);
-    }
-    return near;
 }
 
 bool closerThan(const Polygon2d& a, const Polygon2d& b, double gap_mm) {

@@ -52,9 +52,6 @@ class ClearGripImage {
     cv::Point origin() const { return origin_; }  // the mask's top-left pixel in the image
     double mmPerPixel() const { return mm_per_px_; }
     const ClearGripTolerance& tolerance() const { return tolerance_; }
-    // How far (px) a part may reach from the centre of a solid foreground pixel: the clearance
-    // of a free finger is measured to it (see reachBeyondMaskPx in the .cpp).
-    double partReachPx() const { return part_reach_px_; }
 
     // Counts, visibility and clearance of one finger window. `clear` is left false: the
     // decision needs the grip's safety margin and viewing rule (clearGripTest).
@@ -71,7 +68,7 @@ class ClearGripImage {
     cv::Point origin_{0, 0};
     double mm_per_px_ = 0;
     ClearGripTolerance tolerance_;
-    double part_reach_px_ = 0;
+    double part_reach_px_ = 0;    // beyond a solid pixel's centre, from the mask's edge share
     cv::Mat solid_;               // CV_8U, 1 at solid foreground pixels
     std::vector<int> fg_prefix_;  // per row: (width + 1) running counts
     std::vector<int> solid_prefix_;

@@ -81,6 +81,25 @@ bool insideConvex(const FingerQuad& q, const Eigen::Vector2d& p) {
     return true;
 }
 
+// A 400 x 400 mask of a part given by `inside` (a point test in pixel coordinates), as the
+// segmentation masks it at its worst: a pixel of `cells` is foreground when more than `share`
+// of it is part (8 x 8 subsamples per pixel).
+template <typename Inside>
+cv::Mat coverageMask(const cv::Rect& cells, double share, Inside inside) {
+    constexpr int kSub = 8;
+    cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
+    for (int v = cells.y; v < cells.y + cells.height; ++v)
+        for (int u = cells.x; u < cells.x + cells.width; ++u) {
+            int covered = 0;
+            for (int i = 0; i < kSub; ++i)
+                for (int j = 0; j < kSub; ++j)
+                    covered += inside(
+                        Eigen::Vector2d(u - 0.5 + (i + 0.5) / kSub, v - 0.5 + (j + 0.5) / kSub));
+            if (covered > share * kSub * kSub) mask.at<uchar>(v, u) = 255;
+        }
+    return mask;
+}
+
 }  // namespace
 
 class ClearGripTestTest : public QObject {
@@ -143,27 +162,17 @@ class ClearGripTestTest : public QObject {
     void clearance_subPixelEdges_neverOptimistic() {
         QFETCH(double, edge_deg);
         QFETCH(double, share);
-        const double kCap = share;
-        constexpr int kSub = 8;  // subsamples per pixel side for the coverage
         const Eigen::Vector2d n(std::cos(edge_deg * M_PI / 180), std::sin(edge_deg * M_PI / 180));
         const Eigen::Vector2d t(-n.y(), n.x());
         const Eigen::Vector2d o(300, 300);
         int checked = 0;
         for (int e = 0; e < 10; ++e) {
-            const double edge = 0.1 * e + 0.05;              // the part: (p - o) . n < edge
-            cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
-            for (int v = 260; v < 340; ++v)
-                for (int u = 260; u < 340; ++u) {
-                    int inside = 0;
-                    for (int i = 0; i < kSub; ++i)
-                        for (int j = 0; j < kSub; ++j) {
-                            const Eigen::Vector2d p(u - 0.5 + (i + 0.5) / kSub,
-                                                    v - 0.5 + (j + 0.5) / kSub);
-                            inside += (p - o).dot(n) < edge && (p - o).dot(t) > -40 &&
-                                      (p - o).dot(t) < 40 && (p - o).dot(n) > -30;
-                        }
-                    if (inside > kCap * kSub * kSub) mask.at<uchar>(v, u) = 255;
-                }
+            const double edge = 0.1 * e + 0.05;  // the part: (p - o) . n < edge
+            const cv::Mat mask =
+                coverageMask(cv::Rect(260, 260, 80, 80), share, [&](const Eigen::Vector2d& p) {
+                    return (p - o).dot(n) < edge && (p - o).dot(t) > -40 && (p - o).dot(t) < 40 &&
+                           (p - o).dot(n) > -30;
+                });
             const ClearGripImage image(mask, cv::Mat(), kMmPerPx, share);
             for (int g = -4; g <= 20; ++g) {
                 const double gap = 0.15 * g;
@@ -189,7 +198,6 @@ class ClearGripTestTest : public QObject {
     // pixels the mask drops than an edge does (at a share of 0.7, 1.77 px from the nearest
     // solid centre), and two corners meet at that distance, not at its projection.
     void clearance_subPixelCorners_neverOptimistic() {
-        constexpr int kSub = 8;
         std::mt19937 rng(20261221);
         std::uniform_real_distribution<double> unit(0, 1);
         int checked = 0;
@@ -201,19 +209,11 @@ class ClearGripTestTest : public QObject {
                 const Eigen::Vector2d side(-out.y(), out.x());
                 const Eigen::Vector2d e1 = -(out + side) / std::sqrt(2.0);  // the part's sides
                 const Eigen::Vector2d e2 = -(out - side) / std::sqrt(2.0);
-                cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
-                for (int v = 285; v < 317; ++v)
-                    for (int u = 285; u < 317; ++u) {
-                        int inside = 0;
-                        for (int i = 0; i < kSub; ++i)
-                            for (int j = 0; j < kSub; ++j) {
-                                const Eigen::Vector2d p(u - 0.5 + (i + 0.5) / kSub,
-                                                        v - 0.5 + (j + 0.5) / kSub);
-                                const double x = (p - apex).dot(e1), y = (p - apex).dot(e2);
-                                inside += x > 0 && y > 0 && x < 12 && y < 12;
-                            }
-                        if (inside > share * kSub * kSub) mask.at<uchar>(v, u) = 255;
-                    }
+                const cv::Mat mask =
+                    coverageMask(cv::Rect(285, 285, 32, 32), share, [&](const Eigen::Vector2d& p) {
+                        const double x = (p - apex).dot(e1), y = (p - apex).dot(e2);
+                        return x > 0 && y > 0 && x < 12 && y < 12;
+                    });
                 const ClearGripImage image(mask, cv::Mat(), kMmPerPx, share);
                 for (int g = -2; g <= 12; ++g) {
                     const double gap = 0.15 * g;
