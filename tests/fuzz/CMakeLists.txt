@@ -34,6 +34,7 @@ visguide_add_fuzzer(fuzz_pairs_csv FuzzPairsCsv.cpp LIBS visguide::calib)
 visguide_add_fuzzer(fuzz_lens_yaml FuzzLensYaml.cpp LIBS visguide::camera)
 visguide_add_fuzzer(fuzz_locate_image FuzzLocateImage.cpp LIBS visguide::picking)
 visguide_add_fuzzer(fuzz_locate_model FuzzLocateModel.cpp LIBS visguide::picking)
+visguide_add_fuzzer(fuzz_database_row FuzzDatabaseRow.cpp LIBS visguide::store visguide::picking)
 
 # All of them, for `cmake --build build-fuzz --target visguide_fuzzers`.
 add_custom_target(visguide_fuzzers DEPENDS ${VISGUIDE_FUZZ_TARGETS})
