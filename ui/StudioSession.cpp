@@ -539,7 +539,7 @@ void StudioSession::refreshClearGrip() {
         const Location X_vis_obj = teachObjectFrame(teach.gs, p_vis_C);
         const auto quads = projectFingers(fingerprintsInVis(grip, X_vis_obj), calib_);
         const ClearGripImage cgi(mask_, roiMaskFor(calib_, mask_.size()), calib_.mmPerPixel(),
-                                 edge_share_);
+                                 edge_share_, normalized_);
         const GripClearance gc = clearGripTest(cgi, grip, quads);
         for (size_t i = 0; i < gc.fingers.size(); ++i) {
             FingerCheck f;

@@ -35,8 +35,10 @@ std::optional<ClearGripImage> ClearGripWindow::prepare(const cv::Mat& image, con
                                                        const Instance& inst) const {
     const cv::Rect roi = window(inst, reach_mm, image.size());
     if (roi.empty()) return std::nullopt;
-    return ClearGripImage::ofWindow(segmenter_.maskInWindow(image, belt, roi), roi.tl(),
-                                    calib_.mmPerPixel(), maskEdgeShare(belt));
+    cv::Mat levels;
+    const cv::Mat mask = segmenter_.maskInWindow(image, belt, roi, &levels);
+    return ClearGripImage::ofWindow(mask, roi.tl(), calib_.mmPerPixel(), maskEdgeShare(belt),
+                                    levels);
 }
 
 }  // namespace visguide

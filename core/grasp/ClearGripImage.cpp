@@ -64,10 +64,11 @@ bool rowSpan(const FingerQuad& q, double v, double& u_lo, double& u_hi) {
 }  // namespace
 
 ClearGripImage::ClearGripImage(const cv::Mat& mask, double mm_per_px, ClearGripTolerance tolerance)
-    : ClearGripImage(mask, cv::Mat(), mm_per_px, kCappedEdgeShare, tolerance) {}
+    : ClearGripImage(mask, cv::Mat(), mm_per_px, kCappedEdgeShare, cv::Mat(), tolerance) {}
 
 ClearGripImage::ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px,
-                               double edge_share, ClearGripTolerance tolerance)
+                               double edge_share, const cv::Mat& levels,
+                               ClearGripTolerance tolerance)
     : mm_per_px_(mm_per_px), tolerance_(tolerance) {
     if (mask.empty()) throw std::invalid_argument("ClearGripImage: the background mask is empty");
     if (mask.type() != CV_8UC1) {
@@ -123,26 +124,116 @@ ClearGripImage::ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double m
     cv::distanceTransform(not_solid, dist_to_solid_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     cv::Mat solid255 = solid_ != 0;
     cv::distanceTransform(solid255, depth_in_solid_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    if (!levels.empty()) {
+        if (levels.type() != CV_32FC1 || levels.size() != mask.size()) {
+            std::ostringstream msg;
+            msg << "ClearGripImage: the levels image must be CV_32F of the mask's size " << width_
+                << "x" << height_ << ", got type " << levels.type() << " of " << levels.cols << "x"
+                << levels.rows;
+            throw std::invalid_argument(msg.str());
+        }
+        if (any_solid_) prepareDimBlobs(levels, edge_share);
+    }
+}
+
+// Each solid blob's level is the median of `levels` over its interior (pixels at least 2 px
+// inside; over all its pixels when it has too few, which reads low and so errs on the safe
+// side). A blob below the frame's level holds a larger share: edge_share / level, at most 1.
+void ClearGripImage::prepareDimBlobs(const cv::Mat& levels, double edge_share) {
+    constexpr double kInteriorDepthPx = 2;
+    constexpr int kMinInteriorPixels = 5;
+    constexpr double kNegligibleExtraPx = 0.01;
+    cv::Mat labels;
+    const int count = cv::connectedComponents(solid_, labels, 8, CV_32S);
+    std::vector<std::vector<float>> interior(count), all(count);
+    for (int v = 0; v < height_; ++v) {
+        const int* label = labels.ptr<int>(v);
+        const float* level = levels.ptr<float>(v);
+        const float* depth = depth_in_solid_.ptr<float>(v);
+        for (int u = 0; u < width_; ++u) {
+            if (label[u] == 0) continue;
+            const float value = std::isfinite(level[u]) ? level[u] : 0.0f;
+            all[label[u]].push_back(value);
+            if (depth[u] >= kInteriorDepthPx) interior[label[u]].push_back(value);
+        }
+    }
+    std::vector<uchar> is_dim(count, 0);
+    for (int b = 1; b < count; ++b) {
+        std::vector<float>& values =
+            interior[b].size() >= kMinInteriorPixels ? interior[b] : all[b];
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        const double level = values[values.size() / 2];
+        const double share =
+            level > edge_share ? std::min(1.0, edge_share / std::min(level, 1.0)) : 1.0;
+        const double extra = reachBeyondMaskPx(share) - part_reach_px_;
+        if (extra <= kNegligibleExtraPx) continue;
+        is_dim[b] = 1;
+        dim_extra_reach_px_ = std::max(dim_extra_reach_px_, extra);
+    }
+    if (dim_extra_reach_px_ == 0) return;
+    cv::Mat not_dim(solid_.size(), CV_8U);
+    for (int v = 0; v < height_; ++v) {
+        const int* label = labels.ptr<int>(v);
+        uchar* out = not_dim.ptr<uchar>(v);
+        for (int u = 0; u < width_; ++u) out[u] = is_dim[label[u]] ? 0 : 255;
+    }
+    cv::distanceTransform(not_dim, dist_to_dim_solid_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
 }
 
 ClearGripImage ClearGripImage::ofWindow(const cv::Mat& window_mask, cv::Point origin,
                                         double mm_per_px, double edge_share,
+                                        const cv::Mat& window_levels,
                                         ClearGripTolerance tolerance) {
-    ClearGripImage out(window_mask, cv::Mat(), mm_per_px, edge_share, tolerance);
+    ClearGripImage out(window_mask, cv::Mat(), mm_per_px, edge_share, window_levels, tolerance);
     out.origin_ = origin;
     return out;
 }
 
-double ClearGripImage::distanceToSolidAt(double u, double v) const {
-    u = std::min(std::max(u, 0.0), static_cast<double>(width_ - 1));
-    v = std::min(std::max(v, 0.0), static_cast<double>(height_ - 1));
-    const int u0 = std::min(static_cast<int>(u), width_ - 1);
-    const int v0 = std::min(static_cast<int>(v), height_ - 1);
-    const int u1 = std::min(u0 + 1, width_ - 1), v1 = std::min(v0 + 1, height_ - 1);
+namespace {
+
+// Bilinear interpolation of a distance field, clamped to the image.
+double fieldAt(const cv::Mat& field, double u, double v) {
+    u = std::min(std::max(u, 0.0), static_cast<double>(field.cols - 1));
+    v = std::min(std::max(v, 0.0), static_cast<double>(field.rows - 1));
+    const int u0 = std::min(static_cast<int>(u), field.cols - 1);
+    const int v0 = std::min(static_cast<int>(v), field.rows - 1);
+    const int u1 = std::min(u0 + 1, field.cols - 1), v1 = std::min(v0 + 1, field.rows - 1);
     const double fu = u - u0, fv = v - v0;
-    const float* r0 = dist_to_solid_.ptr<float>(v0);
-    const float* r1 = dist_to_solid_.ptr<float>(v1);
+    const float* r0 = field.ptr<float>(v0);
+    const float* r1 = field.ptr<float>(v1);
     return (1 - fv) * ((1 - fu) * r0[u0] + fu * r0[u1]) + fv * ((1 - fu) * r1[u0] + fu * r1[u1]);
+}
+
+}  // namespace
+
+// The least of a distance field over a free window: the nearest foreground is nearest to some
+// point of its outline (the field is 1-Lipschitz), sampled every kOutlineStepPx within the
+// image. A window cut by the image border has part of its in-image outline along the border,
+// not on the quad's edges: the nearest of its pixel centres is taken as well.
+double ClearGripImage::nearestOnOutline(const cv::Mat& field, const FingerQuad& quad, bool visible,
+                                        int row_lo, int row_hi) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& a = quad.uv[k];
+        const Eigen::Vector2d& b = quad.uv[(k + 1) % 4];
+        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kOutlineStepPx)));
+        for (int i = 0; i < n; ++i) {
+            const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
+            if (p.x() < -0.5 || p.y() < -0.5 || p.x() > width_ - 0.5 || p.y() > height_ - 0.5)
+                continue;
+            best = std::min(best, fieldAt(field, p.x(), p.y()));
+        }
+    }
+    if (visible) return best;
+    for (int v = row_lo; v <= row_hi; ++v) {
+        double lo, hi;
+        if (!rowSpan(quad, v, lo, hi)) continue;
+        const int u0 = std::max(0, static_cast<int>(std::ceil(lo)));
+        const int u1 = std::min(width_ - 1, static_cast<int>(std::floor(hi)));
+        const float* d = field.ptr<float>(v);
+        for (int u = u0; u <= u1; ++u) best = std::min(best, static_cast<double>(d[u]));
+    }
+    return best;
 }
 
 FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) const {
@@ -204,37 +295,17 @@ FingerClearance ClearGripImage::measureFinger(const FingerQuad& quad_in_image) c
         r.clearance_mm = kInf;
         return r;
     }
-    // Free window: the nearest foreground is nearest to some point of its outline (the distance
-    // field is 1-Lipschitz), sampled every half pixel within the image.
-    double best = kInf;
-    for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector2d& a = quad.uv[k];
-        const Eigen::Vector2d& b = quad.uv[(k + 1) % 4];
-        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kOutlineStepPx)));
-        for (int i = 0; i < n; ++i) {
-            const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
-            if (p.x() < -0.5 || p.y() < -0.5 || p.x() > width_ - 0.5 || p.y() > height_ - 0.5)
-                continue;
-            best = std::min(best, distanceToSolidAt(p.x(), p.y()));
-        }
-    }
+    // Free window: to the nearest solid pixel centre, less the part's reach from it (the reach
+    // of a dim blob measured to it alone).
     double reach = part_reach_px_ + kOutlineStepPx / 2 + kInterpolationSlackPx;
-    // A window cut by the image border has part of its in-image outline along the border, not
-    // on the quad's edges: take the nearest of its pixel centres as well (any point of the
-    // window lies within half a pixel diagonal of one).
-    if (!r.visible) {
-        reach = std::max(reach, part_reach_px_ + M_SQRT1_2);
-        for (int v = row_lo; v <= row_hi; ++v) {
-            double lo, hi;
-            if (!rowSpan(quad, v, lo, hi)) continue;
-            const int u0 = std::max(0, static_cast<int>(std::ceil(lo)));
-            const int u1 = std::min(width_ - 1, static_cast<int>(std::floor(hi)));
-            const float* d = dist_to_solid_.ptr<float>(v);
-            for (int u = u0; u <= u1; ++u) best = std::min(best, static_cast<double>(d[u]));
-        }
-    }
-    // To the nearest solid pixel centre, less the part's reach from it.
-    r.clearance_mm = std::isfinite(best) ? (best - reach) * mm_per_px_ : kInf;
+    // Any point of a window cut by the border lies within half a pixel diagonal of a centre.
+    if (!r.visible) reach = std::max(reach, part_reach_px_ + M_SQRT1_2);
+    double best = nearestOnOutline(dist_to_solid_, quad, r.visible, row_lo, row_hi) - reach;
+    if (!dist_to_dim_solid_.empty())
+        best =
+            std::min(best, nearestOnOutline(dist_to_dim_solid_, quad, r.visible, row_lo, row_hi) -
+                               reach - dim_extra_reach_px_);
+    r.clearance_mm = std::isfinite(best) ? best * mm_per_px_ : kInf;
     return r;
 }
 

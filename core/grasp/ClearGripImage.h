@@ -33,19 +33,26 @@ class ClearGripImage {
     // mm_per_px: the calibration's scale (Calibration::mmPerPixel()). Throws
     // std::invalid_argument naming what is wrong with either.
     ClearGripImage(const cv::Mat& mask, double mm_per_px, ClearGripTolerance tolerance = {});
-    // The same for a mask whose belt pixels may hold up to `edge_share` of a part's area
-    // (vision's maskEdgeShare of the frame, in (0, 1]), inside a region of interest: `roi` CV_8U
-    // of the mask's size, non-zero inside (empty = the whole image). Outside it nothing is seen:
-    // a finger window reaching outside is not visible (as one cut by the image border: the
-    // grip's viewing rule decides) and only its pixels inside are counted. As beyond the image
-    // border, a part outside is not seen.
+    // The same for a mask whose belt pixels may hold up to `edge_share` of the area of a part at
+    // the frame's part level (vision's maskEdgeShare of the frame, in (0, 1]), inside a region of
+    // interest: `roi` CV_8U of the mask's size, non-zero inside (empty = the whole image).
+    // Outside it nothing is seen: a finger window reaching outside is not visible (as one cut by
+    // the image border: the grip's viewing rule decides) and only its pixels inside are counted.
+    // As beyond the image border, a part outside is not seen.
+    // `levels`: the frame's normalised image (Segmentation::normalized: 0 = belt, 1 = the frame's
+    // part level), CV_32F of the mask's size, or empty when every part is at the frame's level.
+    // A part dimmer than that level (another colour) has a larger share of its edge pixels called
+    // belt (the share grows as the level falls), so its blobs reach further beyond the mask: each
+    // blob's share is edge_share over its own level (the median of its interior), at most 1.
     ClearGripImage(const cv::Mat& mask, const cv::Mat& roi, double mm_per_px, double edge_share,
-                   ClearGripTolerance tolerance = {});
+                   const cv::Mat& levels = cv::Mat(), ClearGripTolerance tolerance = {});
     // The mask of a window of the image whose top-left pixel is `origin` in the image: finger
     // windows are still given in the image's pixels. Outside the window nothing is seen (as
     // beyond the image border), so the window must hold every finger position tested.
+    // `window_levels`: the normalised image over the same window, or empty (as above).
     static ClearGripImage ofWindow(const cv::Mat& window_mask, cv::Point origin, double mm_per_px,
-                                   double edge_share, ClearGripTolerance tolerance = {});
+                                   double edge_share, const cv::Mat& window_levels = cv::Mat(),
+                                   ClearGripTolerance tolerance = {});
 
     int width() const { return width_; }  // of the mask (the window's, for a window)
     int height() const { return height_; }
@@ -62,13 +69,19 @@ class ClearGripImage {
         const int* row = prefix.data() + static_cast<std::size_t>(v) * (width_ + 1);
         return row[u1 + 1] - row[u0];
     }
-    double distanceToSolidAt(double u, double v) const;
+    void prepareDimBlobs(const cv::Mat& levels, double edge_share);
+    double nearestOnOutline(const cv::Mat& field, const FingerQuad& quad, bool visible, int row_lo,
+                            int row_hi) const;
 
     int width_ = 0, height_ = 0;
     cv::Point origin_{0, 0};
     double mm_per_px_ = 0;
     ClearGripTolerance tolerance_;
-    double part_reach_px_ = 0;    // beyond a solid pixel's centre, from the mask's edge share
+    double part_reach_px_ = 0;  // beyond a solid pixel's centre, from the mask's edge share
+    // Blobs dimmer than the frame's part level reach further: up to dim_extra_reach_px_ beyond
+    // part_reach_px_, measured on their own distance field (empty when there is no such blob).
+    cv::Mat dist_to_dim_solid_;  // CV_32F, px
+    double dim_extra_reach_px_ = 0;
     cv::Mat solid_;               // CV_8U, 1 at solid foreground pixels
     std::vector<int> fg_prefix_;  // per row: (width + 1) running counts
     std::vector<int> solid_prefix_;

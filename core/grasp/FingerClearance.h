@@ -10,7 +10,8 @@ struct FingerClearance {
     // A lower bound of the distance from the window to the nearest part: to the nearest solid
     // (non-noise) foreground pixel centre, less how far a part may reach from one (its pixel and
     // the share of a part a belt pixel beside it may hold, the mask's edge share: 1.46 px at the
-    // segmenter's 30% cap; ClearGripImage), never optimistic, and pessimistic by up to about a
+    // segmenter's 30% cap, more beside a part dimmer than the frame's level; ClearGripImage),
+    // never optimistic, and pessimistic by up to about a
     // pixel and a half at the cap; so at a safety margin of 0 a clear finger overlaps no
     // part, not even by a fraction of a pixel. Negative when the window covers foreground: minus
     // the depth of the deepest covered pixel centre inside the foreground. +infinity when there

@@ -80,7 +80,8 @@ TaughtGrip teachGrip(const cv::Mat& image, const cv::Mat& roi, const Calibration
     out.grip.pt_rob = pt_rob;
 
     // The fingerprint model on the teaching image (the caller decides what a failure means).
-    const ClearGripImage clear_image(seg.mask, roi, calib.mmPerPixel(), seg.edge_share);
+    const ClearGripImage clear_image(seg.mask, roi, calib.mmPerPixel(), seg.edge_share,
+                                     seg.normalized);
     out.clearance = clearGripTest(clear_image, calib, out.grip, calib.pixelToVis(uv_inst),
                                   theta_teach, inst->scale);
     return out;

@@ -119,7 +119,8 @@ PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& configured_roi,
     out.segmentation = segmenter_.segment(grey, roi);
     out.find = finder_.find(grey, roi, ObjectFinder::EmptyRegion::WholeImage);  // looked above
     const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),
-                                     out.segmentation.edge_share, settings_.tolerance);
+                                     out.segmentation.edge_share, out.segmentation.normalized,
+                                     settings_.tolerance);
     for (const Instance& instance : out.find.instances)
         out.instances.push_back(planInstance(instance, clear_image, out.segmentation.belt_doubtful,
                                              out.segmentation.belt_doubt, reach));

@@ -494,8 +494,8 @@ double maskEdgeShare(const BeltModel& belt) {
     return std::min(1.0, (belt.threshold + 3 * noise) / belt.part_contrast);
 }
 
-cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt,
-                                const cv::Rect& window) const {
+cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt, const cv::Rect& window,
+                                cv::Mat* levels) const {
     const cv::Mat grey = toGrey8(image, "Segmenter::maskInWindow");
     if (grey.size() != belt.image_size)
         throw std::invalid_argument(
@@ -508,15 +508,21 @@ cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt,
             std::to_string(window.height) + " at (" + std::to_string(window.x) + ", " +
             std::to_string(window.y) + ") is empty or not inside the image");
     cv::Mat mask(window.size(), CV_8U, cv::Scalar(0));
-    if (belt.empty_scene) return mask;
+    if (belt.empty_scene && !levels) return mask;
     const RowFlattener flatten(belt);
     const float thr = static_cast<float>(belt.threshold);
+    const float toLevel = belt.empty_scene ? 1.0f : static_cast<float>(1.0 / belt.part_contrast);
+    if (levels) levels->create(window.size(), CV_32F);
     std::vector<float> N(static_cast<size_t>(window.width));
     for (int r = 0; r < window.height; ++r) {
         const int y = window.y + r;
         flatten(grey.ptr<uchar>(y), y, window.x, window.x + window.width, 1, N.data());
         uchar* m = mask.ptr<uchar>(r);
-        for (int x = 0; x < window.width; ++x) m[x] = N[static_cast<size_t>(x)] > thr ? 255 : 0;
+        for (int x = 0; x < window.width; ++x)
+            m[x] = !belt.empty_scene && N[static_cast<size_t>(x)] > thr ? 255 : 0;
+        if (!levels) continue;
+        float* L = levels->ptr<float>(r);
+        for (int x = 0; x < window.width; ++x) L[x] = N[static_cast<size_t>(x)] * toLevel;
     }
     return mask;
 }

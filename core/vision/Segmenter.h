@@ -88,8 +88,11 @@ class Segmenter {
     // The mask of `window` (CV_8U, window-sized), thresholded with `belt` fitted on this same
     // image: equal to segment(image).mask(window), pixel for pixel. Throws
     // std::invalid_argument when the image is not the size `belt` was fitted on or the window
-    // is empty or not inside the image.
-    cv::Mat maskInWindow(const cv::Mat& image, const BeltModel& belt, const cv::Rect& window) const;
+    // is empty or not inside the image. With `levels` given, also the window of
+    // segment(image).normalized, equal to it pixel for pixel (the clear-grip test reads each
+    // blob's level from it).
+    cv::Mat maskInWindow(const cv::Mat& image, const BeltModel& belt, const cv::Rect& window,
+                         cv::Mat* levels = nullptr) const;
 
     const SegmenterSettings& settings() const { return settings_; }
 

@@ -60,6 +60,17 @@ int main() {
     const ClearGripImage image(mask, 0.25);
     const double prep_us = usSince(t0) / kPrepRuns, prep_cpu = (cpuUs() - c0) / kPrepRuns;
 
+    // The same with the frame's levels, half the parts at half the frame's level (another
+    // colour): each blob's level is read and the dim ones get a distance field of their own.
+    cv::Mat levels;
+    mask.convertTo(levels, CV_32F, 1.0 / 255);
+    levels(cv::Rect(0, 0, 640, 1024)) *= 0.5;
+    t0 = Clock::now();
+    c0 = cpuUs();
+    for (int i = 0; i < kPrepRuns; ++i) ClearGripImage warm(mask, cv::Mat(), 0.25, 0.3, levels);
+    const double prep_levels_us = usSince(t0) / kPrepRuns;
+    const double prep_levels_cpu = (cpuUs() - c0) / kPrepRuns;
+
     Grip grip;
     grip.fingers = {{4, 8}, {4, 8}};
     std::uniform_real_distribution<double> pu(60, 1220), pv(60, 964);
@@ -100,6 +111,8 @@ int main() {
     std::printf("ClearGripBench: 1280x1024 mask, 2 fingers of 16x32 px per grip "
                 "(thread CPU time; wall time in brackets)\n");
     std::printf("  preparation (once per image): %10.1f us  [%10.1f]\n", prep_cpu, prep_us);
+    std::printf("  the same with the parts' levels, half of them dim: %10.1f us  [%10.1f]\n",
+                prep_levels_cpu, prep_levels_us);
     std::printf("  clear-grip test per grip:     %10.2f us  [%10.2f]  (target <= 20 us; %d of %d "
                 "clear)\n", grip_cpu, grip_us, clear, kRuns);
     std::printf("  baseline per grip (fillConvexPoly + countNonZero + distanceTransform): "

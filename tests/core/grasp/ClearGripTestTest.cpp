@@ -81,13 +81,12 @@ bool insideConvex(const FingerQuad& q, const Eigen::Vector2d& p) {
     return true;
 }
 
-// A 400 x 400 mask of a part given by `inside` (a point test in pixel coordinates), as the
-// segmentation masks it at its worst: a pixel of `cells` is foreground when more than `share`
-// of it is part (8 x 8 subsamples per pixel).
+// The share of each pixel of a 400 x 400 image (CV_32F) covered by a part given by `inside` (a
+// point test in pixel coordinates), over the pixels of `cells` (8 x 8 subsamples per pixel).
 template <typename Inside>
-cv::Mat coverageMask(const cv::Rect& cells, double share, Inside inside) {
+cv::Mat coverage(const cv::Rect& cells, Inside inside) {
     constexpr int kSub = 8;
-    cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);  // small: a mask each
+    cv::Mat share = cv::Mat::zeros(400, 400, CV_32F);  // small: an image each
     for (int v = cells.y; v < cells.y + cells.height; ++v)
         for (int u = cells.x; u < cells.x + cells.width; ++u) {
             int covered = 0;
@@ -95,10 +94,37 @@ cv::Mat coverageMask(const cv::Rect& cells, double share, Inside inside) {
                 for (int j = 0; j < kSub; ++j)
                     covered += inside(
                         Eigen::Vector2d(u - 0.5 + (i + 0.5) / kSub, v - 0.5 + (j + 0.5) / kSub));
-            if (covered > share * kSub * kSub) mask.at<uchar>(v, u) = 255;
+            share.at<float>(v, u) = static_cast<float>(covered) / (kSub * kSub);
         }
-    return mask;
+    return share;
 }
+
+// The mask of such a part as the segmentation masks it at its worst: a pixel is foreground when
+// more than `share` of it is part.
+template <typename Inside>
+cv::Mat coverageMask(const cv::Rect& cells, double share, Inside inside) {
+    return coverage(cells, inside) > share;
+}
+
+// A right-angled corner of a 12 x 12 px part with its apex at `apex`, its bisector pointing
+// along `out` (unit) away from the part.
+struct PartCorner {
+    Eigen::Vector2d apex, e1, e2;  // e1, e2: along the part's sides
+    PartCorner(const Eigen::Vector2d& apex_, const Eigen::Vector2d& out) : apex(apex_) {
+        const Eigen::Vector2d side(-out.y(), out.x());
+        e1 = -(out + side) / std::sqrt(2.0);
+        e2 = -(out - side) / std::sqrt(2.0);
+    }
+    bool operator()(const Eigen::Vector2d& p) const {
+        const double x = (p - apex).dot(e1), y = (p - apex).dot(e2);
+        return x > 0 && y > 0 && x < 12 && y < 12;
+    }
+    // A finger window whose corner lies `gap` px beyond the apex, facing it.
+    FingerQuad fingerAt(double gap, const Eigen::Vector2d& out) const {
+        const Eigen::Vector2d a = apex + gap * out;
+        return {{a, a - 8 * e1, a - 8 * (e1 + e2), a - 8 * e2}};
+    }
+};
 
 }  // namespace
 
@@ -203,23 +229,15 @@ class ClearGripTestTest : public QObject {
         int checked = 0;
         for (double share : {0.3, 0.5, 0.7, 0.9}) {
             for (int trial = 0; trial < 50; ++trial) {
-                const Eigen::Vector2d apex(300 + unit(rng), 300 + unit(rng));
                 const double heading = 2 * M_PI * unit(rng);
                 const Eigen::Vector2d out(std::cos(heading), std::sin(heading));  // the bisector
-                const Eigen::Vector2d side(-out.y(), out.x());
-                const Eigen::Vector2d e1 = -(out + side) / std::sqrt(2.0);  // the part's sides
-                const Eigen::Vector2d e2 = -(out - side) / std::sqrt(2.0);
-                const cv::Mat mask =
-                    coverageMask(cv::Rect(285, 285, 32, 32), share, [&](const Eigen::Vector2d& p) {
-                        const double x = (p - apex).dot(e1), y = (p - apex).dot(e2);
-                        return x > 0 && y > 0 && x < 12 && y < 12;
-                    });
+                const PartCorner corner({300 + unit(rng), 300 + unit(rng)}, out);
+                const cv::Mat mask = coverageMask(cv::Rect(285, 285, 32, 32), share, corner);
                 const ClearGripImage image(mask, cv::Mat(), kMmPerPx, share);
                 for (int g = -2; g <= 12; ++g) {
                     const double gap = 0.15 * g;
-                    const Eigen::Vector2d a = apex + gap * out;  // the finger's corner
-                    const FingerQuad window{{a, a - 8 * e1, a - 8 * (e1 + e2), a - 8 * e2}};
-                    const double clearance_px = image.measureFinger(window).clearance_mm / kMmPerPx;
+                    const double clearance_px =
+                        image.measureFinger(corner.fingerAt(gap, out)).clearance_mm / kMmPerPx;
                     QVERIFY2(clearance_px <= gap + 1e-9,
                              qPrintable(QString("share %1, heading %2: gap %3, clearance %4 px")
                                             .arg(share)
@@ -232,6 +250,51 @@ class ClearGripTestTest : public QObject {
             }
         }
         QCOMPARE(checked, 4 * 50 * 15);
+    }
+
+    // Parts of two colours in one frame: the frame's level is the bright part's, and a pixel of
+    // a dimmer part is called belt up to a larger share of it (the frame's share over the part's
+    // own level). The clearance to the dim part is measured to its own, longer reach, and stays
+    // what it was beside the bright part.
+    void clearance_dimPartBesideABrightOne_neverOptimistic() {
+        std::mt19937 rng(20261222);
+        std::uniform_real_distribution<double> unit(0, 1);
+        constexpr double kFrameShare = 0.3;  // threshold and noise over the bright part's level
+        const auto bright = [](const Eigen::Vector2d& p) {
+            return p.x() > 40.3 && p.x() < 80.3 && p.y() > 40.6 && p.y() < 80.6;
+        };
+        const cv::Mat bright_cover = coverage(cv::Rect(38, 38, 45, 45), bright);
+        const FingerQuad beside_bright = pixelRect(82, 50, 90, 70);
+        const double bright_alone =
+            ClearGripImage(bright_cover > kFrameShare, cv::Mat(), kMmPerPx, kFrameShare)
+                .measureFinger(beside_bright)
+                .clearance_mm;
+        int checked = 0;
+        for (double dim_level : {0.35, 0.5, 0.7}) {
+            for (int trial = 0; trial < 40; ++trial) {
+                const double heading = 2 * M_PI * unit(rng);
+                const Eigen::Vector2d out(std::cos(heading), std::sin(heading));
+                const PartCorner corner({300 + unit(rng), 300 + unit(rng)}, out);
+                const cv::Mat levels =
+                    bright_cover + dim_level * coverage(cv::Rect(285, 285, 32, 32), corner);
+                const ClearGripImage image(levels > kFrameShare, cv::Mat(), kMmPerPx, kFrameShare,
+                                           levels);
+                for (int g = -2; g <= 14; ++g) {
+                    const double gap = 0.15 * g;
+                    const double clearance_px =
+                        image.measureFinger(corner.fingerAt(gap, out)).clearance_mm / kMmPerPx;
+                    QVERIFY2(clearance_px <= gap + 1e-9,
+                             qPrintable(QString("dim level %1, heading %2: gap %3, clearance %4 px")
+                                            .arg(dim_level)
+                                            .arg(heading)
+                                            .arg(gap)
+                                            .arg(clearance_px)));
+                    ++checked;
+                }
+                QCOMPARE(image.measureFinger(beside_bright).clearance_mm, bright_alone);
+            }
+        }
+        QCOMPARE(checked, 3 * 40 * 17);
     }
 
     void counts_matchBruteForceOverRandomWindows() {
