@@ -118,6 +118,11 @@ class SegmenterTest : public QObject {
                                     .arg(w.x)
                                     .arg(w.y)
                                     .arg(cv::countNonZero(differ))));
+            cv::Mat levels;
+            const cv::Mat again = segmenter.maskInWindow(frame, model, w, &levels);
+            QCOMPARE(cv::countNonZero(again != m), 0);
+            QCOMPARE(levels.type(), CV_32FC1);
+            QCOMPARE(cv::norm(levels, whole.normalized(w), cv::NORM_INF), 0.0);
         }
     }
 
