@@ -2,24 +2,28 @@
 # The sanitizer job of CI (issue 12), run by `bootstrap.sh sanitize` after the packages are in:
 #  1. builds with clang, AddressSanitizer + UndefinedBehaviorSanitizer and the libFuzzer targets
 #     (-DVISGUIDE_FUZZ=ON) in its own build dir, without the Studio and the benchmarks;
-#  2. runs the core, command-line and fuzz-corpus tests there (the Studio's widget tests are left
-#     to the normal build: Qt's widgets are not instrumented and they would double the build);
-#  3. runs each fuzz target for VISGUIDE_FUZZ_SECONDS (default 20) from its seed corpus.
+#  2. runs every test of that build there (the core's, the command line's, the server's and the
+#     fuzz corpora) but the four that replay long simulated conveyor runs (their modules' own
+#     tests run; the Studio's widget tests are left to the normal build: Qt's widgets are not
+#     instrumented and they would double the build);
+#  3. runs each fuzz target for VISGUIDE_FUZZ_SECONDS (default 15) from its seed corpus.
 # Every finding is fatal: a sanitizer report aborts the process (no recovery), so the test or
-# the fuzz run fails, and so does this script.
+# the fuzz run fails, and so does this script. The code is built at -O1, as AddressSanitizer's
+# documentation advises (shorter builds than -O3, and the reports keep their inlined frames).
 #   VISGUIDE_SANITIZE_BUILD_DIR  build dir (default build-sanitize)
 #   VISGUIDE_FUZZ_SECONDS        seconds per fuzz target (0: no fuzzing)
 #   VISGUIDE_FUZZ_SKIP           fuzz targets not fuzzed (default: none)
 #   VISGUIDE_JOBS                parallel jobs (default: all cores)
-#   VISGUIDE_SANITIZE_LABELS     ctest label regex of the tests run (default: the modules known
-#                                clean; '.' for all)
-#   VISGUIDE_SANITIZE_CTEST_ARGS extra ctest arguments, e.g. "-E VisionTest" to leave out the
-#                                slowest test (about 8 min here under load, instrumented)
+#   VISGUIDE_SANITIZE_EXCLUDE    ctest regex of the tests left out (default: the four conveyor
+#                                replays, 400 s of the 1,430 s the suite takes instrumented;
+#                                '^$' for none)
+#   VISGUIDE_SANITIZE_LABELS     ctest label regex of the tests run (default: all)
+#   VISGUIDE_SANITIZE_CTEST_ARGS extra ctest arguments
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 build=${VISGUIDE_SANITIZE_BUILD_DIR:-build-sanitize}
-seconds=${VISGUIDE_FUZZ_SECONDS:-20}
+seconds=${VISGUIDE_FUZZ_SECONDS:-15}
 jobs=${VISGUIDE_JOBS:-$(nproc)}
 
 # abort_on_error: a finding in a child process (the CLI tests run `visguide`) is a crash the
@@ -35,25 +39,19 @@ export VISGUIDE_FAULT_RUNS=${VISGUIDE_FAULT_RUNS:-5}
 start=$(date +%s)
 CC=${VISGUIDE_SANITIZE_CC:-clang} CXX=${VISGUIDE_SANITIZE_CXX:-clang++} \
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVISGUIDE_FUZZ=ON \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" \
   -DVISGUIDE_BUILD_UI=OFF -DVISGUIDE_BUILD_BENCHMARKS=OFF
-# The modules whose tests have been run clean under the sanitizers; the grasp, picking, calib,
-# cell and command-line tests are not yet held to it (next: run them once instrumented, widen
-# the list). By default only what those tests need is built: each module's test folder (with the
-# libraries it links) and the fuzz targets; with VISGUIDE_SANITIZE_LABELS given, everything.
-if [ -n "${VISGUIDE_SANITIZE_LABELS:-}" ]; then
-  cmake --build "$build" -j"$jobs"
-else
-  for dir in tests/core/limits tests/core/geometry tests/core/robot tests/core/scene \
-             tests/core/camera tests/core/vision tests/core/store tests/fuzz; do
-    make -C "$build/$dir" -j"$jobs" --no-print-directory
-  done
-fi
+cmake --build "$build" -j"$jobs"
 built=$(date +%s)
 echo "sanitize: build took $((built - start)) s"
 
-labels=${VISGUIDE_SANITIZE_LABELS:-'^(limits|geometry|robot|scene|camera|vision|store|fuzz)$'}
+# Left out: the conveyor replays (WorldErrorsTest, RunWorldErrorsTest, RunCellFileTest,
+# RunServerCommandTest: hundreds of simulated frames each, through code CellRunTest, the cell
+# modules' tests and ServeCommandTest already run instrumented).
+exclude=${VISGUIDE_SANITIZE_EXCLUDE:-'^(WorldErrorsTest|RunWorldErrorsTest|RunCellFileTest|RunServerCommandTest)$'}
 # shellcheck disable=SC2086 # the extra arguments are words
-(cd "$build" && ctest --output-on-failure -j"$jobs" -L "$labels" ${VISGUIDE_SANITIZE_CTEST_ARGS:-})
+(cd "$build" && ctest --output-on-failure -j"$jobs" -L "${VISGUIDE_SANITIZE_LABELS:-.}" \
+  -E "$exclude" ${VISGUIDE_SANITIZE_CTEST_ARGS:-})
 tested=$(date +%s)
 echo "sanitize: tests took $((tested - built)) s"
 
