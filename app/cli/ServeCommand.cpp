@@ -7,6 +7,8 @@
 // server" lists requests and replies). The commands:
 //   {"cmd": "locate", "image": FILE}  the image file located: the reply carries the fields of
 //                                      `locate --json` (LocateReport.h) and "frame"
+//   {"cmd": "locate", "image_bytes": N} the same for the image file whose N bytes follow the
+//                                      request's newline (no shared file system needed)
 //   {"cmd": "grab"}                    the same for the next image of --source
 //   "reach": false in locate or grab   reach left to the client (a part on a moving belt, as
 //                                      `run --server` judges it at the interception point)
@@ -16,6 +18,7 @@
 //                                      grip's tool location), "grip", "index" and "instance";
 //                                      with "grab": true a new image is grabbed first
 //   {"cmd": "reference", "image": FILE} the empty belt: the segmenter's reference from now on
+//                                      (or "image_bytes": N as for locate)
 //   {"cmd": "reload"}                  the model database read again (the old classes stay in
 //                                      use when the new ones cannot be installed)
 //   {"cmd": "status"}
@@ -96,8 +99,9 @@ class VisionService : public server::RequestHandler {
     json handle(const json& request) override {
         const std::string cmd = request["cmd"];
         if (cmd == "locate") {
-            const std::string path = stringField(request, "image");
-            return locate(readGreyImage(path), path, reachCheck(request));
+            std::string label;
+            const cv::Mat image = requestImage(request, &label);
+            return locate(image, label, reachCheck(request));
         }
         if (cmd == "grab") return grab(reachCheck(request));
         if (cmd == "reference") return reference(request);
@@ -109,6 +113,34 @@ class VisionService : public server::RequestHandler {
     }
 
   private:
+    // The image of a locate or reference request: the file "image" names, or the bytes of an
+    // image file sent after the request's line ("image_bytes": N; the server hands them over as
+    // "image_data"). `label` names it in messages and replies.
+    static cv::Mat requestImage(const json& request, std::string* label) {
+        const auto data = request.find("image_data");
+        if (data == request.end()) {
+            *label = stringField(request, "image");
+            return readGreyImage(*label);
+        }
+        if (!data->is_binary())
+            throw UsageError(
+                "\"image_data\" is not a request field: send \"image_bytes\": N "
+                "and then the N bytes of the image file");
+        if (request.contains("image"))
+            throw UsageError(
+                "a request names an image file (\"image\") or sends one "
+                "(\"image_bytes\"), not both");
+        const std::vector<std::uint8_t>& bytes = data->get_binary();
+        *label = "image_bytes";
+        try {
+            return decodeGreyImage(
+                std::string(bytes.begin(), bytes.end()),
+                "the request's image (" + std::to_string(bytes.size()) + " bytes)");
+        } catch (const ImageReadError& e) {
+            throw UsageError(e.what());
+        }
+    }
+
     // What next_pick serves from: the last image located and which of its picks were given.
     struct LastImage {
         std::string label;
@@ -126,17 +158,18 @@ class VisionService : public server::RequestHandler {
         return it->get<bool>() ? ReachCheck::AtImage : ReachCheck::ByCaller;
     }
 
-    // {"cmd": "reference", "image": FILE}: the empty belt, the segmenter's reference for every
-    // image located from now on; without "image" the reference is dropped.
+    // {"cmd": "reference", "image": FILE} (or "image_bytes"): the empty belt, the segmenter's
+    // reference for every image located from now on; without an image the reference is dropped.
     json reference(const json& request) {
-        if (!request.contains("image")) {
+        if (!request.contains("image") && !request.contains("image_data")) {
             planner_->setBeltReference(cv::Mat());
             reference_.clear();
             reference_image_.release();
             return {{"reference", nullptr}};
         }
-        const std::string path = stringField(request, "image");
-        const cv::Mat image = calibrated_(readGreyImage(path));  // size checked, lens undone
+        std::string path;
+        const cv::Mat image =
+            calibrated_(requestImage(request, &path));  // size checked, lens undone
         planner_->setBeltReference(image);
         reference_ = path;
         reference_image_ = image;

@@ -1,6 +1,5 @@
 #include "cli/ServerCellVision.h"
 
-#include <QDir>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
@@ -28,12 +27,7 @@ double number(const json& j, const char* field) {
 }  // namespace
 
 ServerCellVision::ServerCellVision(std::string host_port, std::string token)
-    : host_port_(std::move(host_port)),
-      token_(std::move(token)),
-      dir_(QDir::tempPath() + "/visguide-run-XXXXXX") {
-    if (!dir_.isValid())
-        throw UsageError("cannot make a folder for the frames: " +
-                         dir_.errorString().toStdString());
+    : host_port_(std::move(host_port)), token_(std::move(token)) {
     try {
         client_.connectTo(host_port_);
     } catch (const server::VisionClientError& e) {
@@ -52,11 +46,12 @@ ServerCellVision::~ServerCellVision() {
     }
 }
 
-json ServerCellVision::call(json request) {
+json ServerCellVision::call(json request, const cv::Mat& image) {
     if (!token_.empty()) request["token"] = token_;
     json reply;
     try {
-        reply = client_.call(request);
+        reply = image.empty() ? client_.call(request)
+                              : client_.callWithImage(request, encodeImage(image));
     } catch (const server::VisionClientError& e) {
         throw UsageError("--server " + host_port_ + ": " + e.what());
     }
@@ -68,12 +63,13 @@ json ServerCellVision::call(json request) {
     return reply;
 }
 
-std::string ServerCellVision::writeImage(const cv::Mat& image, const std::string& name) const {
-    const std::string path = dir_.filePath(QString::fromStdString(name)).toStdString();
-    // Lossless and quick: the server must see the run's pixels, not a re-encoding of them.
-    if (!cv::imwrite(path, image, {cv::IMWRITE_PNG_COMPRESSION, 1}))
-        throw UsageError("cannot write the frame " + path + " for the vision server");
-    return path;
+std::string ServerCellVision::encodeImage(const cv::Mat& image) {
+    // Lossless, so the server sees the run's pixels; PGM (no compression) for a grey frame.
+    std::vector<uchar> bytes;
+    const bool grey = image.type() == CV_8UC1;
+    if (!cv::imencode(grey ? ".pgm" : ".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 1}))
+        throw UsageError("cannot encode a frame for the vision server");
+    return std::string(bytes.begin(), bytes.end());
 }
 
 void ServerCellVision::start(const CellVisionSetup& setup) {
@@ -94,7 +90,7 @@ void ServerCellVision::start(const CellVisionSetup& setup) {
                          ", the run " + list(ours) +
                          " (serve the files `visguide run --export-cell DIR` writes)");
     }
-    call({{"cmd", "reference"}, {"image", writeImage(setup.empty_belt, "empty_belt.png")}});
+    call({{"cmd", "reference"}}, setup.empty_belt);
     reference_given_ = true;
 }
 
@@ -107,9 +103,7 @@ std::vector<Instance> ServerCellVision::locate(const cv::Mat& image) {
 }
 
 std::vector<Instance> ServerCellVision::locateOrThrow(const cv::Mat& image) {
-    // One file, rewritten for every frame: the server has read it when its reply comes.
-    const json reply =
-        call({{"cmd", "locate"}, {"image", writeImage(image, "frame.png")}, {"reach", false}});
+    const json reply = call({{"cmd", "locate"}, {"reach", false}}, image);
     std::vector<Instance> out;
     decisions_.clear();
     const bool doubtful = reply.value("belt_doubtful", false);

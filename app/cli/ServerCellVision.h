@@ -1,8 +1,9 @@
 #pragma once
 // ServerCellVision: the conveyor cell's vision through `visguide serve` (CellVision), as a real
-// robot controller would get it: every frame the run renders is written to a file in a folder
-// the run owns (removed with this object), located by the server with {"cmd": "locate", "image":
-// FILE, "reach": false}, and its reply's instances and chosen grips handed to the cell. The grip
+// robot controller would get it: every frame the run renders is sent to the server with the
+// request, {"cmd": "locate", "image_bytes": N, "reach": false} and the frame as N bytes of a PGM
+// file (no file system shared with the server), and the reply's instances and chosen grips are
+// handed to the cell. The grip
 // decision is the server's (grasp/GripChoice, the same as the run's own vision); reach is left to
 // the cell, which judges it at the interception point.
 //
@@ -12,7 +13,6 @@
 // the run's to.cam puts it (else the server was started on another calibration). Every failure
 // (unreachable, refused, an error reply, other classes or calibration) is a UsageError naming
 // the server.
-#include <QTemporaryDir>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +28,7 @@ class ServerCellVision : public CellVision {
     // asks for none. Connects at once (UsageError when it cannot).
     ServerCellVision(std::string host_port, std::string token);
     // Drops the belt reference it gave the server (best effort: the server's state is shared by
-    // all its clients) and removes the frames' folder.
+    // all its clients).
     ~ServerCellVision() override;
 
     void start(const CellVisionSetup& setup) override;
@@ -36,14 +36,14 @@ class ServerCellVision : public CellVision {
     CellGripDecision decide(std::size_t i) override;
 
   private:
-    nlohmann::json call(nlohmann::json request);
+    // The reply to `request`, sent with `image` as its image bytes unless it is empty.
+    nlohmann::json call(nlohmann::json request, const cv::Mat& image = cv::Mat());
     std::vector<Instance> locateOrThrow(const cv::Mat& image);
-    std::string writeImage(const cv::Mat& image, const std::string& name) const;
+    static std::string encodeImage(const cv::Mat& image);
 
     std::string host_port_;
     std::string token_;
     server::VisionClient client_;
-    QTemporaryDir dir_;  // the frames, removed with this object
     const Calibration* calib_ = nullptr;
     std::vector<const TaughtClass*> classes_;
     std::vector<CellGripDecision> decisions_;  // of the last image located

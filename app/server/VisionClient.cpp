@@ -111,9 +111,21 @@ bool VisionClient::waitForClose(int timeout_ms) {
 }
 
 nlohmann::json VisionClient::call(const nlohmann::json& request, int timeout_ms) {
+    return exchange(QByteArray::fromStdString(request.dump() + "\n"), timeout_ms);
+}
+
+nlohmann::json VisionClient::callWithImage(nlohmann::json request,
+                                           const std::string& image_file_bytes, int timeout_ms) {
+    request["image_bytes"] = image_file_bytes.size();
+    QByteArray bytes = QByteArray::fromStdString(request.dump() + "\n");
+    bytes.append(image_file_bytes.data(), static_cast<int>(image_file_bytes.size()));
+    return exchange(bytes, timeout_ms);
+}
+
+nlohmann::json VisionClient::exchange(const QByteArray& bytes, int timeout_ms) {
     QElapsedTimer t;
     t.start();
-    sendRaw(QByteArray::fromStdString(request.dump() + "\n"), timeout_ms);
+    sendRaw(bytes, timeout_ms);
     const std::string line = readLine(remaining(t, timeout_ms));
     nlohmann::json reply = nlohmann::json::parse(line, nullptr, false);
     if (!reply.is_object() || !reply.contains("ok"))

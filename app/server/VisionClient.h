@@ -34,6 +34,10 @@ class VisionClient {
 
     // Sends `request` as one line and returns the reply's JSON (whatever its "ok").
     nlohmann::json call(const nlohmann::json& request, int timeout_ms = 30000);
+    // The same with an image file's bytes sent after the line ("image_bytes" set to their
+    // count), for a server that does not share the client's file system.
+    nlohmann::json callWithImage(nlohmann::json request, const std::string& image_file_bytes,
+                                 int timeout_ms = 30000);
     // The same, asking for the text reply ("reply": "text"); the line without its newline.
     std::string callText(nlohmann::json request, int timeout_ms = 30000);
     // {"cmd": "next_pick", "reply": "text"} and its six numbers; VisionClientError carrying the
@@ -47,6 +51,8 @@ class VisionClient {
     bool waitForClose(int timeout_ms);
 
   private:
+    nlohmann::json exchange(const QByteArray& bytes, int timeout_ms);  // send, read one reply
+
     std::unique_ptr<QTcpSocket> socket_;
     std::string buffer_;  // bytes read past the last line returned
 };

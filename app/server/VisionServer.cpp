@@ -2,7 +2,10 @@
 
 #include <QTcpServer>
 #include <QTcpSocket>
+#include <algorithm>
+#include <cstdint>
 #include <exception>
+#include <limits>
 
 #include "limits/TextInput.h"
 #include "server/ServerProtocol.h"
@@ -33,6 +36,11 @@ struct VisionServer::Session {
     bool text_mode = false;
     int bad_tokens = 0;
     bool closing = false;  // told to go (drain, idle, tokens): no more requests read
+    // A request with "image_bytes": its image's bytes, read after its line.
+    nlohmann::json awaiting;     // the request, until its bytes are in
+    std::size_t bytes_left = 0;  // of the image, still to come
+    std::string image;           // the bytes so far
+    std::string image_refused;   // why the bytes are skipped (too many), else empty
 };
 
 VisionServer::VisionServer(std::unique_ptr<RequestHandler> handler, ServerSettings settings,
@@ -126,6 +134,14 @@ void VisionServer::readFrom(quint64 id) {
     if (it == sessions_.end()) return;
     Session& s = *it->second;
     while (s.socket && !s.busy && !s.closing && s.socket->bytesToWrite() <= kMaxUnsentBytes) {
+        if (s.bytes_left > 0) {
+            if (takeImageBytes(s)) continue;
+            if (s.socket->bytesAvailable() <= 0) break;
+            const QByteArray chunk =
+                s.socket->read(static_cast<qint64>(std::min<std::size_t>(s.bytes_left, 1 << 20)));
+            s.line.append(chunk.constData(), static_cast<size_t>(chunk.size()));
+            continue;
+        }
         // A whole line in hand is served before more is read.
         const size_t nl = s.line.find('\n');
         if (nl != std::string::npos) {
@@ -177,6 +193,59 @@ void VisionServer::serveLine(Session& s, const std::string& line) {
         reply(s, errorReply("a request is a JSON object with a \"cmd\" string"), s.text_mode);
         return;
     }
+    if (!request.contains("image_bytes")) {
+        serveRequest(s, std::move(request));
+        return;
+    }
+    // The image's bytes follow the line: they are read (or skipped) before anything is said,
+    // so the next line is found where the client put it.
+    const nlohmann::json& count = request["image_bytes"];
+    if (!count.is_number_unsigned() || count.get<std::uint64_t>() == 0) {
+        nlohmann::json r = errorReply(
+            "\"image_bytes\" must be the byte count (1 or more) of the image file that follows "
+            "the line");
+        if (request.contains("id")) r["id"] = request["id"];
+        reply(s, std::move(r), s.text_mode);
+        return;
+    }
+    const std::uint64_t n = count.get<std::uint64_t>();
+    s.awaiting = std::move(request);
+    s.bytes_left = static_cast<std::size_t>(
+        std::min<std::uint64_t>(n, std::numeric_limits<std::size_t>::max()));
+    s.image.clear();
+    s.image_refused.clear();
+    if (n > settings_.max_image_bytes)
+        s.image_refused = "\"image_bytes\" " + std::to_string(n) + " is over the limit of " +
+                          std::to_string(settings_.max_image_bytes) + " bytes";
+    else
+        s.image.reserve(s.bytes_left);
+}
+
+// Moves the image bytes in hand into the awaited request; true once they are all in and the
+// request has been served (or refused).
+bool VisionServer::takeImageBytes(Session& s) {
+    const std::size_t take = std::min(s.bytes_left, s.line.size());
+    if (s.image_refused.empty()) s.image.append(s.line, 0, take);
+    s.line.erase(0, take);
+    s.bytes_left -= take;
+    if (s.bytes_left > 0) return false;
+    nlohmann::json request = std::move(s.awaiting);
+    s.awaiting = nullptr;
+    if (s.idle.interval() > 0) s.idle.start();
+    if (!s.image_refused.empty()) {
+        nlohmann::json r = errorReply(s.image_refused);
+        if (request.contains("id")) r["id"] = request["id"];
+        reply(s, std::move(r), s.text_mode);
+        return true;
+    }
+    request["image_data"] =
+        nlohmann::json::binary(std::vector<std::uint8_t>(s.image.begin(), s.image.end()));
+    std::string().swap(s.image);
+    serveRequest(s, std::move(request));
+    return true;
+}
+
+void VisionServer::serveRequest(Session& s, nlohmann::json request) {
     bool text = s.text_mode;
     if (request.contains("reply")) {
         const nlohmann::json& r = request["reply"];

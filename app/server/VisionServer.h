@@ -7,7 +7,8 @@
 //
 // Each connection gets its replies in the order it asked; its next request is read only when
 // its previous reply is out, and its reading pauses while more than 1 MiB of replies wait to be
-// sent, so a client cannot make the server hold more than about a line and a reply for it.
+// sent, so a client cannot make the server hold more than about a line, an image sent with it
+// ("image_bytes", at most max_image_bytes) and a reply for it.
 // A client that disconnects mid-line or mid-request is forgotten (a reply to it is dropped).
 // A connection with no complete request for `idle_timeout_ms` is told so and closed.
 #include <QHostAddress>
@@ -34,6 +35,7 @@ struct ServerSettings {
     int idle_timeout_ms = 600000;  // 0: never
     int max_clients = limits::kMaxServerClients;
     std::size_t max_line_bytes = limits::kMaxRequestLineBytes;
+    std::size_t max_image_bytes = limits::kMaxRequestImageBytes;  // of "image_bytes"
     int max_bad_tokens = 3;  // wrong tokens a connection may send before it is closed
 };
 
@@ -65,6 +67,8 @@ class VisionServer : public QObject {
     void accept();
     void readFrom(quint64 id);
     void serveLine(Session& s, const std::string& line);
+    bool takeImageBytes(Session& s);
+    void serveRequest(Session& s, nlohmann::json request);
     void reply(Session& s, nlohmann::json reply, bool text);
     void deliver(quint64 id, nlohmann::json reply, bool text);
     void forget(quint64 id);

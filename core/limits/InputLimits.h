@@ -34,6 +34,10 @@ constexpr int kMaxSymmetryOrder = 64;
 // a few fields (an image path at most PATH_MAX), so 64 KiB leaves room and bounds the memory
 // a connection may make the server hold. Its JSON nests at most kMaxNestingDepth deep.
 constexpr std::size_t kMaxRequestLineBytes = 64u << 10;  // 64 KiB
+// An image sent with the request itself ("image_bytes": N, then the N bytes of an image file):
+// at most 64 MiB, an uncompressed grey image of 64 MP (a 1280x1024 PGM frame is 1.3 MB); a
+// larger count is answered with an error and its bytes are skipped, never held.
+constexpr std::size_t kMaxRequestImageBytes = 64u << 20;
 // Connections served at once; one more is told so and closed.
 constexpr int kMaxServerClients = 32;
 

@@ -1,9 +1,9 @@
 // `visguide serve` (issue 14), the real executable on a free local port (--port 0), driven by
 // the project's client (app/server/VisionClient) on the sample cell's database: locate replies
 // carry exactly the fields of `locate --json`; grab, next_pick (JSON and text), reload, status;
-// "reach": false; the belt reference; errors (unknown cmd, bad JSON, missing image, oversized
-// line, tokens); four clients at once; clients that vanish mid-line or mid-request; the idle
-// timeout; SIGTERM; bad startup arguments.
+// "reach": false; the belt reference; images sent as bytes ("image_bytes") and their refusals;
+// errors (unknown cmd, bad JSON, missing image, oversized line, tokens); four clients at once;
+// clients that vanish mid-line or mid-request; the idle timeout; SIGTERM; bad startup arguments.
 #include <signal.h>
 
 #include <QProcess>
@@ -102,6 +102,74 @@ class ServeCommandTest : public QObject {
             for (const json& i : reply["instances"]) picks += i["pick"].is_object();
         }
         QVERIFY(picks > 0);
+    }
+
+    // An image sent with the request ("image_bytes": N, then the file's N bytes) is located as
+    // the file itself, PNG or PGM; the reply names it "image_bytes".
+    void locate_imageBytes_equalsLocateOfTheFile() {
+        VisionClient c;
+        connectClient(c);
+        for (const QString& image : images_) {
+            QFile file(image);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const std::string png = file.readAll().toStdString();
+            std::vector<uchar> pgm;
+            QVERIFY(
+                cv::imencode(".pgm", cv::imread(image.toStdString(), cv::IMREAD_GRAYSCALE), pgm));
+            json expected = locateFields(truth_[image]);
+            expected.erase("image");
+            for (const std::string& bytes : {png, std::string(pgm.begin(), pgm.end())}) {
+                json reply = c.callWithImage({{"cmd", "locate"}, {"id", 7}}, bytes);
+                QVERIFY2(reply.value("ok", false), reply.dump().c_str());
+                QCOMPARE(reply["id"], json(7));
+                QCOMPARE(reply["image"], json("image_bytes"));
+                reply = locateFields(reply);
+                reply.erase("image");
+                QVERIFY2(reply == expected, reply.dump().c_str());
+            }
+        }
+    }
+
+    // Image bytes that are not an image, too many of them, or a count that is not one: an error
+    // reply, the declared bytes skipped, and the next request on the line is served.
+    void imageBytes_badOnes_areRefusedAndTheConnectionStaysUsable_data() {
+        QTest::addColumn<QByteArray>("request");
+        QTest::addColumn<QString>("error");
+        QTest::newRow("not an image") << QByteArray(
+                                             "{\"cmd\":\"locate\",\"image_bytes\":12}\n"
+                                             "not an image")
+                                      << "does not decode";
+        QTest::newRow("an empty count") << QByteArray("{\"cmd\":\"locate\",\"image_bytes\":0}\n")
+                                        << "\"image_bytes\" must be the byte count";
+        QTest::newRow("a negative count")
+            << QByteArray("{\"cmd\":\"locate\",\"image_bytes\":-5}\n") << "must be the byte count";
+        QTest::newRow("a text count") << QByteArray("{\"cmd\":\"locate\",\"image_bytes\":\"12\"}\n")
+                                      << "must be the byte count";
+        QTest::newRow("over the limit")
+            << QByteArray("{\"cmd\":\"locate\",\"image_bytes\":" +
+                          QByteArray::number(qint64(visguide::limits::kMaxRequestImageBytes) + 1) +
+                          "}\n") +
+                   QByteArray(int(visguide::limits::kMaxRequestImageBytes) + 1, 'x')
+            << "is over the limit of 67108864 bytes";
+        QTest::newRow("a file and bytes")
+            << QByteArray("{\"cmd\":\"locate\",\"image\":\"a.png\",\"image_bytes\":3}\nabc")
+            << "not both";
+        QTest::newRow("image_data from the client")
+            << QByteArray("{\"cmd\":\"locate\",\"image_data\":\"abc\"}\n") << "not a request field";
+    }
+
+    void imageBytes_badOnes_areRefusedAndTheConnectionStaysUsable() {
+        QFETCH(QByteArray, request);
+        QFETCH(QString, error);
+        VisionClient c;
+        connectClient(c);
+        c.sendRaw(request, 30000);
+        const json reply = json::parse(c.readLine());
+        QVERIFY2(!reply.value("ok", true), reply.dump().c_str());
+        QVERIFY2(QString::fromStdString(reply["error"]).contains(error), reply.dump().c_str());
+        const json status = c.call({{"cmd", "status"}, {"id", 43}});
+        QVERIFY2(status.value("ok", false), status.dump().c_str());
+        QCOMPARE(status["id"].get<int>(), 43);
     }
 
     // "reach": false (run --server): the client judges reach later; the grip decision is
