@@ -214,11 +214,15 @@ void VisionServer::serveLine(Session& s, const std::string& line) {
         std::min<std::uint64_t>(n, std::numeric_limits<std::size_t>::max()));
     s.image.clear();
     s.image_refused.clear();
+    // Held only as the bytes come (no reservation up front), and not at all for a connection
+    // that has shown no token and sends none: those bytes are skipped.
     if (n > settings_.max_image_bytes)
         s.image_refused = "\"image_bytes\" " + std::to_string(n) + " is over the limit of " +
                           std::to_string(settings_.max_image_bytes) + " bytes";
-    else
-        s.image.reserve(s.bytes_left);
+    else if (!s.authorized && !s.awaiting.contains("token"))
+        s.image_refused =
+            "a token is required: send {\"cmd\":\"auth\",\"token\":...} first, or a \"token\" "
+            "field with each request";
 }
 
 // Moves the image bytes in hand into the awaited request; true once they are all in and the

@@ -400,6 +400,15 @@ class ServeCommandTest : public QObject {
         r = c.call({{"cmd", "locate"}, {"image", images_[0].toStdString()}});
         QVERIFY(!r.value("ok", true));
         QVERIFY(!r.contains("instances"));
+        // An image sent before the token is skipped, not held, and refused.
+        QFile file(images_[0]);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const std::string image = file.readAll().toStdString();
+        r = c.callWithImage({{"cmd", "locate"}}, image);
+        QVERIFY2(QString::fromStdString(r.value("error", "")).contains("token is required"),
+                 r.dump().c_str());
+        r = c.callWithImage({{"cmd", "locate"}, {"token", "s3cret"}}, image);
+        QVERIFY2(r.value("ok", false) && !r["instances"].empty(), r.dump().c_str());
         r = c.call({{"cmd", "auth"}, {"token", "wrong"}});
         QCOMPARE(QString::fromStdString(r["error"]), QString("wrong token"));
         r = c.call({{"cmd", "auth"}, {"token", "s3cret"}});
