@@ -23,6 +23,13 @@ nlohmann::json errorReply(const std::string& message) {
     return {{"ok", false}, {"error", oneLine(message)}};
 }
 
+// The same, carrying the request's "id" as every reply to it does.
+nlohmann::json errorReplyTo(const nlohmann::json& request, const std::string& message) {
+    nlohmann::json r = errorReply(message);
+    if (request.contains("id")) r["id"] = request["id"];
+    return r;
+}
+
 }  // namespace
 
 struct VisionServer::Session {
@@ -201,11 +208,11 @@ void VisionServer::serveLine(Session& s, const std::string& line) {
     // so the next line is found where the client put it.
     const nlohmann::json& count = request["image_bytes"];
     if (!count.is_number_unsigned() || count.get<std::uint64_t>() == 0) {
-        nlohmann::json r = errorReply(
-            "\"image_bytes\" must be the byte count (1 or more) of the image file that follows "
-            "the line");
-        if (request.contains("id")) r["id"] = request["id"];
-        reply(s, std::move(r), s.text_mode);
+        reply(s,
+              errorReplyTo(request,
+                           "\"image_bytes\" must be the byte count (1 or more) of the image file "
+                           "that follows the line"),
+              s.text_mode);
         return;
     }
     const std::uint64_t n = count.get<std::uint64_t>();
@@ -237,9 +244,7 @@ bool VisionServer::takeImageBytes(Session& s) {
     s.awaiting = nullptr;
     if (s.idle.interval() > 0) s.idle.start();
     if (!s.image_refused.empty()) {
-        nlohmann::json r = errorReply(s.image_refused);
-        if (request.contains("id")) r["id"] = request["id"];
-        reply(s, std::move(r), s.text_mode);
+        reply(s, errorReplyTo(request, s.image_refused), s.text_mode);
         return true;
     }
     request["image_data"] =

@@ -438,6 +438,13 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) cons
     return belt;
 }
 
+namespace {
+// The factor from N to the normalised image (1 = the part level; N itself for an empty scene).
+float toPartLevel(const BeltModel& belt) {
+    return belt.empty_scene ? 1.0f : static_cast<float>(1.0 / belt.part_contrast);
+}
+}  // namespace
+
 Segmentation Segmenter::segment(const cv::Mat& image) const { return segment(image, cv::Mat()); }
 
 Segmentation Segmenter::segment(const cv::Mat& image, const cv::Mat& roi) const {
@@ -458,7 +465,7 @@ Segmentation Segmenter::segment(const cv::Mat& image, const cv::Mat& roi) const 
     // One pass: N, the mask, then N normalised in place.
     const RowFlattener flatten(belt);
     const float thr = static_cast<float>(belt.threshold);
-    const float toLevel = belt.empty_scene ? 1.0f : static_cast<float>(1.0 / belt.part_contrast);
+    const float toLevel = toPartLevel(belt);
     out.normalized.create(grey.size(), CV_32F);
     out.mask.create(grey.size(), CV_8U);
     long long belt_pixels = 0, belt_clipped = 0;
@@ -511,7 +518,7 @@ cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt, con
     if (belt.empty_scene && !levels) return mask;
     const RowFlattener flatten(belt);
     const float thr = static_cast<float>(belt.threshold);
-    const float toLevel = belt.empty_scene ? 1.0f : static_cast<float>(1.0 / belt.part_contrast);
+    const float toLevel = toPartLevel(belt);
     if (levels) levels->create(window.size(), CV_32F);
     std::vector<float> N(static_cast<size_t>(window.width));
     for (int r = 0; r < window.height; ++r) {

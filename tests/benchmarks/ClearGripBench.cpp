@@ -4,12 +4,11 @@
 // fillConvexPoly of each finger into a mask, countNonZero of the overlap and a full distance
 // transform per grip.
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
-
-#include <opencv2/imgproc.hpp>
 
 #include "grasp/ClearGripImage.h"
 #include "grasp/ClearGripTest.h"
@@ -108,16 +107,20 @@ int main() {
     }
     const double naive_us = usSince(t0) / kNaiveRuns, naive_cpu = (cpuUs() - c0) / kNaiveRuns;
 
-    std::printf("ClearGripBench: 1280x1024 mask, 2 fingers of 16x32 px per grip "
-                "(thread CPU time; wall time in brackets)\n");
+    std::printf(
+        "ClearGripBench: 1280x1024 mask, 2 fingers of 16x32 px per grip "
+        "(thread CPU time; wall time in brackets)\n");
     std::printf("  preparation (once per image): %10.1f us  [%10.1f]\n", prep_cpu, prep_us);
     std::printf("  the same with the parts' levels, half of them dim: %10.1f us  [%10.1f]\n",
                 prep_levels_cpu, prep_levels_us);
-    std::printf("  clear-grip test per grip:     %10.2f us  [%10.2f]  (target <= 20 us; %d of %d "
-                "clear)\n", grip_cpu, grip_us, clear, kRuns);
-    std::printf("  baseline per grip (fillConvexPoly + countNonZero + distanceTransform): "
-                "%10.1f us  [%10.1f]  (%d of %d clear)\n", naive_cpu, naive_us, clear_naive,
-                kNaiveRuns);
+    std::printf(
+        "  clear-grip test per grip:     %10.2f us  [%10.2f]  (target <= 20 us; %d of %d "
+        "clear)\n",
+        grip_cpu, grip_us, clear, kRuns);
+    std::printf(
+        "  baseline per grip (fillConvexPoly + countNonZero + distanceTransform): "
+        "%10.1f us  [%10.1f]  (%d of %d clear)\n",
+        naive_cpu, naive_us, clear_naive, kNaiveRuns);
     std::printf("  speed-up over the baseline: %.0fx\n", naive_cpu / grip_cpu);
     return grip_cpu <= 20.0 ? 0 : 1;
 }

@@ -126,6 +126,20 @@ struct PartCorner {
     }
 };
 
+// (true gap, measured clearance) in px of a finger facing `corner` along `out`, its corner from
+// 0.3 px over the apex to `last_step` steps of 0.15 px beyond it.
+std::vector<std::pair<double, double>> gapSweep(const ClearGripImage& image,
+                                                const PartCorner& corner,
+                                                const Eigen::Vector2d& out, int last_step) {
+    std::vector<std::pair<double, double>> sweep;
+    for (int g = -2; g <= last_step; ++g) {
+        const double gap = 0.15 * g;
+        sweep.emplace_back(
+            gap, image.measureFinger(corner.fingerAt(gap, out)).clearance_mm / image.mmPerPixel());
+    }
+    return sweep;
+}
+
 }  // namespace
 
 class ClearGripTestTest : public QObject {
@@ -234,10 +248,7 @@ class ClearGripTestTest : public QObject {
                 const PartCorner corner({300 + unit(rng), 300 + unit(rng)}, out);
                 const cv::Mat mask = coverageMask(cv::Rect(285, 285, 32, 32), share, corner);
                 const ClearGripImage image(mask, cv::Mat(), kMmPerPx, share);
-                for (int g = -2; g <= 12; ++g) {
-                    const double gap = 0.15 * g;
-                    const double clearance_px =
-                        image.measureFinger(corner.fingerAt(gap, out)).clearance_mm / kMmPerPx;
+                for (const auto& [gap, clearance_px] : gapSweep(image, corner, out, 12)) {
                     QVERIFY2(clearance_px <= gap + 1e-9,
                              qPrintable(QString("share %1, heading %2: gap %3, clearance %4 px")
                                             .arg(share)
@@ -279,10 +290,7 @@ class ClearGripTestTest : public QObject {
                     bright_cover + dim_level * coverage(cv::Rect(285, 285, 32, 32), corner);
                 const ClearGripImage image(levels > kFrameShare, cv::Mat(), kMmPerPx, kFrameShare,
                                            levels);
-                for (int g = -2; g <= 14; ++g) {
-                    const double gap = 0.15 * g;
-                    const double clearance_px =
-                        image.measureFinger(corner.fingerAt(gap, out)).clearance_mm / kMmPerPx;
+                for (const auto& [gap, clearance_px] : gapSweep(image, corner, out, 14)) {
                     QVERIFY2(clearance_px <= gap + 1e-9,
                              qPrintable(QString("dim level %1, heading %2: gap %3, clearance %4 px")
                                             .arg(dim_level)
