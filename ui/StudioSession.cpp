@@ -318,7 +318,7 @@ CameraOverlay StudioSession::overlay() const {
 }
 
 std::optional<QPointF> StudioSession::pixelToBase(QPointF uv) const {
-    const std::optional<Calibration> c = viewCalibration();
+    const std::optional<Calibration> c = imageCalibration();
     if (!c) return std::nullopt;
     const Eigen::Vector2d xy = c->pixelToBase({uv.x(), uv.y()});
     if (!std::isfinite(xy.x()) || !std::isfinite(xy.y())) return std::nullopt;
@@ -326,7 +326,7 @@ std::optional<QPointF> StudioSession::pixelToBase(QPointF uv) const {
 }
 
 QPointF StudioSession::baseToPixel(QPointF xy) const {
-    const Eigen::Vector2d uv = viewCalibration().value_or(calib_).baseToPixel({xy.x(), xy.y()});
+    const Eigen::Vector2d uv = imageCalibration().value_or(calib_).baseToPixel({xy.x(), xy.y()});
     return {uv.x(), uv.y()};
 }
 

@@ -165,6 +165,9 @@ class StudioSession : public QObject {
     // The calibration the view's pixels are read through: the camera's on a real image, else the
     // simulated cell's. nullopt for a real image without a camera calibration.
     std::optional<Calibration> viewCalibration() const;
+    // The calibration of the image shown: viewCalibration(), or for a camera calibration that
+    // rectifies, its rectified view's (the pixels the view, clicks and overlays use).
+    std::optional<Calibration> imageCalibration() const;
     // Writes viewCalibration() (with its region of interest) as a YAML `visguide locate --calib`
     // takes.
     bool saveViewCalibration(const QString& path, QString* error);

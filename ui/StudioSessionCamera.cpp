@@ -193,7 +193,7 @@ void StudioSession::planRealFrame() {
         // Every class is installed, as `visguide locate` does: a class trained from this image
         // is located before it has a grip ("no grip").
         if (!planner_)
-            planner_ = std::make_unique<PickPlanner>(*camera_calib_, classes,
+            planner_ = std::make_unique<PickPlanner>(camera_images_->calibration(), classes,
                                                      StudioPicking::settings(*cell_->robot));
         const PickPlan plan = planner_->plan(real_grey_, roi);
         mask_ = plan.segmentation.mask;
@@ -207,8 +207,8 @@ void StudioSession::planRealFrame() {
             for (const PartClassRecord& r : classes) {
                 if (r.name != ip.instance.model || size_t(g.number) > r.grips.size()) continue;
                 const Grip& grip = r.grips[size_t(g.number) - 1];
-                const auto quads =
-                    projectFingers(fingerprintsInVis(grip, g.X_vis_obj), *camera_calib_);
+                const auto quads = projectFingers(fingerprintsInVis(grip, g.X_vis_obj),
+                                                  camera_images_->calibration());
                 for (size_t i = 0; i < quads.size(); ++i) {
                     CameraOverlay::Finger f;
                     for (const auto& c : quads[i].uv) f.corners_px << QPointF(c.x(), c.y());
@@ -269,6 +269,11 @@ std::optional<Calibration> StudioSession::viewCalibration() const {
     return calib_;
 }
 
+std::optional<Calibration> StudioSession::imageCalibration() const {
+    if (showsRealImage() && camera_images_) return camera_images_->calibration();
+    return viewCalibration();
+}
+
 bool StudioSession::saveViewCalibration(const QString& path, QString* error) {
     const std::optional<Calibration> c = viewCalibration();
     if (!c) {
@@ -289,7 +294,11 @@ bool StudioSession::saveViewCalibration(const QString& path, QString* error) {
 
 RegionOfInterest StudioSession::regionOfInterest() const {
     const std::optional<Calibration> c = viewCalibration();
-    return c ? c->roi : RegionOfInterest();
+    if (!c) return RegionOfInterest();
+    // The camera's region is stored in its source pixels and drawn on the calibrated image.
+    if (showsRealImage() && camera_images_ && !c->roi.isWholeImage())
+        return camera_images_->toView(c->roi);
+    return c->roi;
 }
 
 bool StudioSession::setRegionOfInterest(const RegionOfInterest& roi) {
@@ -300,10 +309,18 @@ bool StudioSession::setRegionOfInterest(const RegionOfInterest& roi) {
                "it."));
         return false;
     }
-    if (roi == c->roi) return true;
+    const RegionOfInterest before = regionOfInterest();
+    if (roi == before) return true;
     const QImage& shown = image_;
     try {
         if (!roi.isWholeImage()) roi.requireInside(shown.width(), shown.height());
+        // Drawn on a rectified view, it is stored in the camera image's pixels: it must lie in
+        // what the camera saw.
+        if (showsRealImage() && camera_images_ && camera_images_->rectifies() &&
+            !roi.isWholeImage()) {
+            const Calibration& source = camera_images_->sourceCalibration();
+            camera_images_->toSource(roi).requireInside(source.image_width, source.image_height);
+        }
         // The segmenter needs belt inside to fit on: the engine says when it is too small.
         if (!roi.isWholeImage()) {
             const cv::Mat grey = showsRealImage() ? real_grey_ : cell_->grab();
@@ -313,7 +330,7 @@ bool StudioSession::setRegionOfInterest(const RegionOfInterest& roi) {
         refuse(tr("Region of interest refused: %1").arg(e.what()));
         return false;
     }
-    undo_->push(new SetRegionOfInterestCommand(this, showsRealImage(), c->roi, roi));
+    undo_->push(new SetRegionOfInterestCommand(this, showsRealImage(), before, roi));
     return true;
 }
 
@@ -322,7 +339,7 @@ void StudioSession::applyRegionOfInterest(bool camera, const RegionOfInterest& r
         if (camera) {
             if (!camera_calib_) return;
             Calibration c = *camera_calib_;
-            c.roi = roi;
+            c.roi = camera_images_ ? camera_images_->toSource(roi) : roi;
             setCameraCalibration(c);
             if (!db_->isReadOnly()) db_->saveCalibration(kCameraCalibration, c.toYaml());
         } else {
@@ -388,7 +405,7 @@ bool StudioSession::trainClass(const QString& name_in, const TrainingSelection& 
         after.model_json = model.toJson();
         QString area = tr("%1 px^2").arg(model.area(), 0, 'f', 0);
         try {
-            const double mm = camera_calib_->mmPerPixel();
+            const double mm = camera_images_->calibration().mmPerPixel();
             area = tr("%1 mm^2").arg(model.area() * mm * mm, 0, 'f', 1);
         } catch (const std::exception&) {  // a homography read per pixel: no one scale
         }

@@ -9,6 +9,7 @@
 #include "calib/Calibration.h"
 #include "calib/CalibrationFit.h"
 #include "calib/CalibrationPairsCsv.h"
+#include "calib/RectifiedView.h"
 #include "camera/RegionOfInterest.h"
 #include "cli/CliSupport.h"
 #include "cli/CommandLine.h"
@@ -18,7 +19,7 @@ namespace {
 
 int runCalibrate(const CommandLine& args) {
     args.allowOnly({"--pairs", "--out", "--model", "--table-z", "--camera", "--image-size", "--roi",
-                    "--roi-polygon", "--lens"});
+                    "--roi-polygon", "--lens", "--rectify"});
     // Every argument is checked before the pairs are read, so no bad flag costs a fit.
     const std::string pairs_path = args.value("--pairs");
     const std::string out_path = args.value("--out");
@@ -100,6 +101,18 @@ int runCalibrate(const CommandLine& args) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     }
+    std::optional<RectifiedView> view;
+    if (args.has("--rectify")) {
+        if (!cal.imageSizeKnown())
+            throw UsageError(
+                "option --rectify needs the image size: give --image-size W,H (or --lens)");
+        cal.rectify = true;
+        try {
+            view = rectifiedView(cal);  // refused here, not when the file is first used
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("option --rectify: ") + e.what());
+        }
+    }
     cal.save(out_path);  // atomic: a temporary file renamed over out_path
 
     const double worst = cal.residuals_mm.empty()
@@ -123,6 +136,14 @@ int runCalibrate(const CommandLine& args) {
                       cal.lens->distortion[0]);
         std::cout << line << "\n";
     }
+    if (view) {
+        std::snprintf(line, sizeof line,
+                      "rectified view %dx%d px at %.6f mm/px (images are rectified onto the table "
+                      "plane before use)",
+                      view->calibration.image_width, view->calibration.image_height,
+                      view->calibration.mmPerPixel());
+        std::cout << line << "\n";
+    }
     if (!cal.roi.isWholeImage())
         std::cout << "roi_polygon " << cal.roi.toString() << " (" << cal.roi.polygon().size()
                   << " vertices)\n";
@@ -134,8 +155,8 @@ const RegisterCommand reg{
     {"calibrate",
      "calibrate --pairs PAIRS.csv --out CAL.yml [--model similarity|affine|homography] "
      "[--table-z MM] [--camera NAME] [--image-size W,H] [--roi X,Y,W,H | --roi-polygon U1,V1,...] "
-     "[--lens LENS.yml]   fit to.cam from u,v,x,y pairs",
-     {},
+     "[--lens LENS.yml] [--rectify]   fit to.cam from u,v,x,y pairs",
+     {"--rectify"},
      runCalibrate}};
 
 }  // namespace

@@ -27,20 +27,6 @@ Calibration readCalibration(const std::string& path) {
     }
 }
 
-void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib) {
-    try {
-        requireImageFitsCalibration(image, calib);
-    } catch (const CalibratedImageError& e) {
-        throw UsageError(e.what());
-    }
-    // The image stays distorted here: a command that reads pixels from it with a lens
-    // calibration would be off by the distortion, so it must come through calibratedImage.
-    if (calib.lens)
-        throw UsageError(
-            "the calibration has a lens, and this command does not undistort its "
-            "image yet (it must read it through calibratedImage)");
-}
-
 CalibratedImages::CalibratedImages(Calibration calib) {
     try {
         images_.emplace(std::move(calib));
@@ -57,8 +43,25 @@ cv::Mat CalibratedImages::operator()(const cv::Mat& image) const {
     }
 }
 
-cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib) {
-    return CalibratedImages(calib)(image);
+Eigen::Vector2d CalibratedImages::toView(const Eigen::Vector2d& source_px) const {
+    return images_->toView(source_px);
+}
+
+Eigen::Vector2d CalibratedImages::toSource(const Eigen::Vector2d& view_px) const {
+    return images_->toSource(view_px);
+}
+
+double CalibratedImages::angleToSourceDeg(const Eigen::Vector2d& view_px, double angle_deg) const {
+    return images_->angleToSourceDeg(view_px, angle_deg);
+}
+
+RegionOfInterest CalibratedImages::toView(const RegionOfInterest& source_roi,
+                                          const std::string& what) const {
+    try {
+        return images_->toView(source_roi);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(what + " in the rectified view: " + e.what());
+    }
 }
 
 LensModel readLens(const std::string& path) {

@@ -19,22 +19,27 @@ class CommandLine;
 // missing, does not decode, is empty or over the size limit.
 cv::Mat readGreyImage(const std::string& path);
 Calibration readCalibration(const std::string& path);
-// UsageError unless the image has the size the calibration was made for (any size when that is
-// unknown) and the calibration's region of interest lies inside it. Also UsageError for a
-// calibration with a lens: the image is not undistorted here, use calibratedImage.
-void requireImageMatchesCalibration(const cv::Mat& image, const Calibration& calib);
 // The image as the calibration sees it (calib/CalibratedImages.h, the one place images meet
 // calibrations, shared with the Studio), each of its refusals a UsageError. For a stream of
-// images keep one CalibratedImages: the lens's remap tables are made once.
+// images keep one CalibratedImages: the remap tables are made once. calibration() is the
+// calibrated image's (the rectified view's when the calibration rectifies); pixel coordinates
+// the user gives or reads are the source image's, and toView / toSource convert them.
 class CalibratedImages {
   public:
     explicit CalibratedImages(Calibration calib);
     cv::Mat operator()(const cv::Mat& image) const;
 
+    const Calibration& calibration() const { return images_->calibration(); }
+    bool rectifies() const { return images_->rectifies(); }
+    Eigen::Vector2d toView(const Eigen::Vector2d& source_px) const;
+    Eigen::Vector2d toSource(const Eigen::Vector2d& view_px) const;
+    double angleToSourceDeg(const Eigen::Vector2d& view_px, double angle_deg) const;
+    // `what` names the region in the error (a vertex beyond the view's horizon, say).
+    RegionOfInterest toView(const RegionOfInterest& source_roi, const std::string& what) const;
+
   private:
     std::optional<visguide::CalibratedImages> images_;
 };
-cv::Mat calibratedImage(const cv::Mat& image, const Calibration& calib);
 LensModel readLens(const std::string& path);
 // The region of interest a command looks in: --roi X,Y,W,H or --roi-polygon U1,V1,... when
 // given (UsageError for both, or a bad one), else the calibration's.

@@ -115,12 +115,12 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
     int failed = 0;
     cv::Mat roi_mask;  // made again only when the image size changes
     for (long frame = 0; source.hasNext() && (max_frames < 0 || frame < max_frames); ++frame) {
-        cv::Mat image;
+        cv::Mat raw, image;
         std::string label;
         try {
-            const cv::Mat raw = source.grab();
+            raw = source.grab();
             label = source.lastLabel();
-            image = calibrated(raw);  // size checked, lens undone
+            image = calibrated(raw);  // size checked, lens undone, rectified when asked
             if (roi_mask.empty() || roi_mask.size() != image.size())
                 roi_mask = regionOfInterestMask(roi, image);
         } catch (const std::exception& e) {
@@ -144,8 +144,9 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
             throw UsageError(label + ": " + e.what());
         }
         warnWhenBeltClipped(plan, label);
+        toSourcePixels(plan, calibrated);
         if (json) {
-            nlohmann::json doc = planJson(plan, label, image);
+            nlohmann::json doc = planJson(plan, label, raw);
             doc["frame"] = frame;
             std::cout << doc.dump() << std::endl;
         } else {
@@ -160,17 +161,20 @@ int runLocate(const CommandLine& args) {
     args.allowOnly({"--db", "--calib", "--image", "--json", "--robot", "--tool", "--images",
                     "--folder", "--video", "--camera", "--frames", "--roi", "--roi-polygon"});
     LocateInput input = openInput(args);
-    cv::Mat image;
-    if (!input.source) image = readGreyImage(input.single);
-    const Calibration calib = readCalibration(args.value("--calib"));
-    const RegionOfInterest roi = regionOfInterestOption(args, calib);
-    const CalibratedImages calibrated(calib);  // the lens's remap tables made once
+    cv::Mat raw, image;
+    if (!input.source) raw = readGreyImage(input.single);
+    const Calibration source_calib = readCalibration(args.value("--calib"));
+    const CalibratedImages calibrated(source_calib);  // the remap tables made once
+    // The region is given in the source image's pixels; the planner works in the calibrated one.
+    const RegionOfInterest roi =
+        calibrated.toView(regionOfInterestOption(args, source_calib), "the region of interest");
     cv::Mat roi_mask;
     if (!input.source) {
-        image = calibrated(image);
+        image = calibrated(raw);
         roi_mask = regionOfInterestMask(roi, image);
     }
-    const std::unique_ptr<PickPlanner> planner = makePlanner(plannerOptions(args), calib);
+    const std::unique_ptr<PickPlanner> planner =
+        makePlanner(plannerOptions(args), calibrated.calibration());
     if (input.source)
         return locateMany(args, *input.source, input.max_frames, calibrated, roi, *planner);
 
@@ -181,8 +185,9 @@ int runLocate(const CommandLine& args) {
         throw UsageError(e.what());
     }
     warnWhenBeltClipped(plan, input.single);
+    toSourcePixels(plan, calibrated);
     if (args.has("--json"))
-        std::cout << planJson(plan, input.single, image).dump(2) << "\n";
+        std::cout << planJson(plan, input.single, raw).dump(2) << "\n";
     else
         printPlanText(plan, input.single);
     return 0;

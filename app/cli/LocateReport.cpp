@@ -1,5 +1,6 @@
 #include "cli/LocateReport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -106,6 +107,21 @@ nlohmann::json instanceJson(const InstancePlan& ip) {
         ij["why_none"] = ip.why_none;
     }
     return ij;
+}
+
+void toSourcePixels(PickPlan& plan, const CalibratedImages& calibrated) {
+    for (InstancePlan& ip : plan.instances) {
+        Instance& in = ip.instance;
+        const Eigen::Vector2d view_px(in.u, in.v);
+        const Eigen::Vector2d source_px = calibrated.toSource(view_px);
+        if (in.symmetry_order != 0) {  // kept in [0, 360 / order); a round part's stays 0
+            const double period = 360.0 / std::max(1, in.symmetry_order);
+            const double a = std::fmod(calibrated.angleToSourceDeg(view_px, in.angle_deg), period);
+            in.angle_deg = a < 0 ? a + period : a;
+        }
+        in.u = source_px.x();
+        in.v = source_px.y();
+    }
 }
 
 nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv::Mat& image) {

@@ -11,6 +11,7 @@
 
 #include "calib/Calibration.h"
 #include "camera/ImageSource.h"
+#include "cli/CliSupport.h"
 #include "geometry/Location.h"
 #include "picking/PickPlanner.h"
 
@@ -39,6 +40,9 @@ std::unique_ptr<PickPlanner> makePlanner(const PlannerOptions& options, const Ca
 std::unique_ptr<ImageSource> openImageSource(const std::string& kind, const std::string& value,
                                              const std::string& option);
 
+// The instances' pixel poses (u, v, angle) from the calibrated image into the source image's
+// pixels, where the user reads them (a change only when the calibration rectifies).
+void toSourcePixels(PickPlan& plan, const CalibratedImages& calibrated);
 // The report of one image: {"image", "width", "height", "time_ms", "belt_clipped_fraction",
 // "belt_doubtful", "instances": [...]}.
 nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv::Mat& image);

@@ -133,7 +133,11 @@ int runModels(const CommandLine& args) {
             std::optional<Location> X_base_vis;
             if (args.has("--calib")) {
                 if (out) requireDistinctFiles(*out, "--out", args.value("--calib"), "--calib");
-                X_base_vis = readCalibration(args.value("--calib")).X_base_vis();
+                // The vis frame the grips were taught in: the calibrated image's (the rectified
+                // view's when the calibration rectifies).
+                X_base_vis = CalibratedImages(readCalibration(args.value("--calib")))
+                                 .calibration()
+                                 .X_base_vis();
             }
             const ModelDatabase db = openDatabase(db_path, OpenMode::ReadOnly);
             const auto c = db.loadClass(pos[1]);

@@ -87,13 +87,15 @@ class VisionService : public server::RequestHandler {
                   std::unique_ptr<ImageSource> source)
         : options_(std::move(options)),
           calib_path_(std::move(calib_path)),
-          calib_(calib),
           roi_(std::move(roi)),
           calibrated_(calib),
           source_option_(std::move(source_option)),
           source_(std::move(source)),
           started_(std::chrono::steady_clock::now()) {
-        planner_ = makePlanner(options_, calib_, &class_names_);
+        // The region is given in the source image's pixels; the planner works in the
+        // calibrated image (the rectified view when the calibration rectifies).
+        roi_ = calibrated_.toView(roi_, "the region of interest");
+        planner_ = makePlanner(options_, calibrated_.calibration(), &class_names_);
     }
 
     json handle(const json& request) override {
@@ -168,17 +170,17 @@ class VisionService : public server::RequestHandler {
             return {{"reference", nullptr}};
         }
         std::string path;
-        const cv::Mat image =
-            calibrated_(requestImage(request, &path));  // size checked, lens undone
+        const cv::Mat raw = requestImage(request, &path);
+        const cv::Mat image = calibrated_(raw);  // size checked, lens undone, rectified
         planner_->setBeltReference(image);
         reference_ = path;
         reference_image_ = image;
-        return {{"reference", path}, {"width", image.cols}, {"height", image.rows}};
+        return {{"reference", path}, {"width", raw.cols}, {"height", raw.rows}};
     }
 
     json locate(const cv::Mat& raw, const std::string& label,
                 ReachCheck reach = ReachCheck::AtImage) {
-        const cv::Mat image = calibrated_(raw);  // size checked, lens undone
+        const cv::Mat image = calibrated_(raw);  // size checked, lens undone, rectified
         if (!reference_image_.empty() && reference_image_.size() != image.size())
             throw UsageError(label + ": the image is " + std::to_string(image.cols) + "x" +
                              std::to_string(image.rows) + ", the belt reference " + reference_ +
@@ -192,7 +194,8 @@ class VisionService : public server::RequestHandler {
         } catch (const std::invalid_argument& e) {  // a region too small to fit the belt in
             throw UsageError(label + ": " + e.what());
         }
-        json doc = planJson(plan, label, image);
+        toSourcePixels(plan, calibrated_);
+        json doc = planJson(plan, label, raw);
         doc["frame"] = frames_;
         if (reach == ReachCheck::ByCaller) doc["reach_checked"] = false;
         last_ = LastImage{label, frames_, doc["instances"],
@@ -245,7 +248,8 @@ class VisionService : public server::RequestHandler {
 
     json reload() {
         std::vector<std::string> names;
-        std::unique_ptr<PickPlanner> planner = makePlanner(options_, calib_, &names);
+        std::unique_ptr<PickPlanner> planner =
+            makePlanner(options_, calibrated_.calibration(), &names);
         if (!reference_image_.empty()) planner->setBeltReference(reference_image_);
         planner_ = std::move(planner);  // only once the new classes are installed
         class_names_ = std::move(names);
@@ -274,7 +278,6 @@ class VisionService : public server::RequestHandler {
 
     PlannerOptions options_;
     std::string calib_path_;
-    Calibration calib_;
     RegionOfInterest roi_;
     CalibratedImages calibrated_;  // the lens's remap tables made once
     std::optional<SourceOption> source_option_;

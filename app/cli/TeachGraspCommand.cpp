@@ -66,8 +66,10 @@ int runTeachGrasp(const CommandLine& args) {
     }
 
     const cv::Mat raw = readGreyImage(args.value("--image"));
-    const Calibration calib = readCalibration(args.value("--calib"));
-    const cv::Mat image = calibratedImage(raw, calib);  // size checked, lens undone
+    const Calibration source_calib = readCalibration(args.value("--calib"));
+    const CalibratedImages calibrated(source_calib);
+    const Calibration& calib = calibrated.calibration();  // the calibrated image's
+    const cv::Mat image = calibrated(raw);  // size checked, lens undone, rectified when asked
     ModelDatabase db = openDatabase(args.value("--db"), OpenMode::MustExist);
     const auto record = db.loadClass(name);
     if (!record)
@@ -81,7 +83,9 @@ int runTeachGrasp(const CommandLine& args) {
     }
 
     model.rename(name);  // the class's name rules (a model may carry an older one)
-    const cv::Mat roi_mask = regionOfInterestMask(regionOfInterestOption(args, calib), image);
+    const cv::Mat roi_mask = regionOfInterestMask(
+        calibrated.toView(regionOfInterestOption(args, source_calib), "the region of interest"),
+        image);
     TaughtGrip taught;
     try {
         taught = teachGrip(image, roi_mask, calib, model, pt_rob, grip);

@@ -2,6 +2,7 @@
 // model of a part class from an image holding one part and stores it in the model database
 // (the class's grips, if any, are kept). It looks inside the calibration's region of interest
 // (`--roi` here is the rectangle that picks the part, as in the Studio's "Train from box").
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +13,27 @@
 
 namespace visguide::cli {
 namespace {
+
+Eigen::Vector2d toEigen(const cv::Point2d& p) { return {p.x, p.y}; }
+cv::Point2d toCv(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
+// The whole pixels around the rectangle's corners as the calibrated image has them.
+cv::Rect rectangleInView(const cv::Rect& r, const CalibratedImages& calibrated) {
+    if (!calibrated.rectifies()) return r;
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (const cv::Point& c :
+         {r.tl(), cv::Point(r.x + r.width - 1, r.y),
+          cv::Point(r.x + r.width - 1, r.y + r.height - 1), cv::Point(r.x, r.y + r.height - 1)}) {
+        const Eigen::Vector2d p = calibrated.toView(Eigen::Vector2d(c.x, c.y));
+        x0 = std::min(x0, p.x());
+        y0 = std::min(y0, p.y());
+        x1 = std::max(x1, p.x());
+        y1 = std::max(y1, p.y());
+    }
+    const int left = static_cast<int>(std::floor(x0)), top = static_cast<int>(std::floor(y0));
+    return {left, top, static_cast<int>(std::ceil(x1)) - left + 1,
+            static_cast<int>(std::ceil(y1)) - top + 1};
+}
 
 int runTrain(const CommandLine& args) {
     args.allowOnly({"--db", "--name", "--image", "--calib", "--at", "--roi"});
@@ -37,8 +59,13 @@ int runTrain(const CommandLine& args) {
                                   static_cast<int>(r[2]), static_cast<int>(r[3]));
     }
     const cv::Mat raw = readGreyImage(args.value("--image"));
-    const Calibration calib = readCalibration(args.value("--calib"));
-    const cv::Mat image = calibratedImage(raw, calib);  // size checked, lens undone
+    const CalibratedImages calibrated(readCalibration(args.value("--calib")));
+    const Calibration& calib = calibrated.calibration();  // the calibrated image's
+    const cv::Mat image = calibrated(raw);  // size checked, lens undone, rectified when asked
+    // --at and --roi are the source image's pixels (the identity unless rectified; a rectangle
+    // becomes the one around its corners in the view).
+    selection.at = toCv(calibrated.toView(toEigen(selection.at)));
+    if (selection.has_rect) selection.rect = rectangleInView(selection.rect, calibrated);
     // The calibration's region of interest is the belt or table: the belt model is fitted
     // inside it and a part reaching out of it is never taken (a light table's dark frame).
     selection.roi = regionOfInterestMask(calib.roi, image);
@@ -57,8 +84,9 @@ int runTrain(const CommandLine& args) {
     db.saveClass(record);
 
     const double mm = calib.mmPerPixel();
-    const Eigen::Vector2d uv(model.trainedOrigin().x, model.trainedOrigin().y);
-    const Eigen::Vector2d p_vis_C = calib.pixelToVis(uv);
+    const Eigen::Vector2d view_uv = toEigen(model.trainedOrigin());
+    const Eigen::Vector2d p_vis_C = calib.pixelToVis(view_uv);
+    const Eigen::Vector2d uv = calibrated.toSource(view_uv);
     std::cout << std::fixed << std::setprecision(3) << "trained '" << name << "': area "
               << model.area() * mm * mm << " mm^2, radius " << model.radius() * mm
               << " mm, symmetry "

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "calib/Calibration.h"
+#include "calib/RectifiedView.h"
 #include "camera/LensUndistorter.h"
 
 namespace visguide {
@@ -28,21 +29,38 @@ void requireImageFitsCalibration(const cv::Mat& image, const Calibration& calib)
 
 class CalibratedImages {
   public:
-    // CalibratedImageError when the calibration's lens does not validate.
+    // CalibratedImageError when the calibration's lens does not validate or it cannot be
+    // rectified.
     explicit CalibratedImages(Calibration calib);
 
-    // `image` checked by requireImageFitsCalibration, then undistorted when there is a lens.
+    // `image` checked by requireImageFitsCalibration, then undistorted when there is a lens and
+    // rectified when asked.
     cv::Mat operator()(const cv::Mat& image) const;
 
-    const Calibration& calibration() const { return calib_; }
+    // Of the calibrated image: the source's calibration, or the rectified view's (a similarity,
+    // its own size and region of interest, no lens).
+    const Calibration& calibration() const { return view_ ? view_->calibration : calib_; }
+    const Calibration& sourceCalibration() const { return calib_; }
+    bool rectifies() const { return view_.has_value(); }
     // The calibration's region of interest as a mask for the calibrated image of `size` (empty
     // for the whole image, as PickPlanner::plan takes it). CalibratedImageError when a vertex
     // lies outside.
     cv::Mat roiMask(cv::Size size) const;
 
+    // Source pixels <-> calibrated image pixels, and a region of the source in the calibrated
+    // image (the identity unless rectified).
+    Eigen::Vector2d toView(const Eigen::Vector2d& source_px) const;
+    Eigen::Vector2d toSource(const Eigen::Vector2d& view_px) const;
+    double angleToSourceDeg(const Eigen::Vector2d& view_px, double angle_deg) const;
+    RegionOfInterest toView(const RegionOfInterest& source_roi) const;
+    // A region drawn on the calibrated image, in the source's pixels (the whole stays whole).
+    RegionOfInterest toSource(const RegionOfInterest& view_roi) const;
+
   private:
     Calibration calib_;
-    std::optional<LensUndistorter> undistorter_;
+    std::optional<LensUndistorter> undistorter_;  // a lens without rectification
+    std::optional<RectifiedView> view_;
+    cv::Mat map1_, map2_;  // the view's remap (lens included), fixed point
 };
 
 }  // namespace visguide

@@ -169,6 +169,18 @@ Calibration parse(const std::string& yaml, const std::string& source) {
         }
     }
 
+    const cv::FileNode rectnode = fs["rectify"];
+    if (!rectnode.empty() && !rectnode.isNone()) {
+        if (!rectnode.isInt() ||
+            (static_cast<int>(rectnode) != 0 && static_cast<int>(rectnode) != 1))
+            throw std::runtime_error(source + ": key 'rectify' must be 0 or 1");
+        cal.rectify = static_cast<int>(rectnode) == 1;
+        if (cal.rectify && !cal.imageSizeKnown())
+            throw std::runtime_error(source +
+                                     ": key 'rectify' needs the image size (image_width, "
+                                     "image_height), which is unknown");
+    }
+
     const std::string problem = cal.mapProblem();
     if (!problem.empty()) throw std::runtime_error(source + ": " + problem);
     if (cal.horizonCrossesImage())
@@ -313,6 +325,10 @@ std::string Calibration::toYaml() const {
         std::vector<double> flat;
         for (const cv::Point2d& p : roi.polygon()) flat.insert(flat.end(), {p.x, p.y});
         fs << "roi_polygon" << flat;
+    }
+    if (rectify) {
+        fs.writeComment("Images are rectified onto the table plane before use");
+        fs << "rectify" << 1;
     }
     // Derived, for a reader of the file; load() recomputes them from H_base_px.
     fs.writeComment(

@@ -48,6 +48,10 @@ class Calibration {
     // The part of the view that is belt or table (YAML key roi_polygon; absent = whole image),
     // in the pixels of the image as this calibration sees it (undistorted when it has a lens).
     RegionOfInterest roi;
+    // Whether images are rectified onto the table plane before use (YAML key rectify, 0 or 1;
+    // absent = 0): for a camera that does not look straight down, so that a part looks the same
+    // size and shape wherever it lies (calib/RectifiedView.h). Needs the image size.
+    bool rectify = false;
 
     Eigen::Vector2d pixelToBase(const Eigen::Vector2d& uv) const;
     Eigen::Vector2d baseToPixel(const Eigen::Vector2d& xy) const;

@@ -30,6 +30,7 @@
 
 #include "StudioSession.h"
 #include "calib/Calibration.h"
+#include "calib/RectifiedView.h"
 #include "camera/LensUndistorter.h"
 #include "store/ModelDatabase.h"
 #include "vision/ShapeModel.h"
@@ -457,6 +458,63 @@ class StudioRealImageTest : public QObject {
         QVERIFY(bar()->sourceLabel()->toolTip().contains("1280x1024"));
         QVERIFY(view()->overlay().instances.isEmpty());
         QCOMPARE(view()->image().size(), QSize(384, 303));  // shown as it is
+    }
+
+    // A camera calibration that rectifies (`calibrate --rectify`) for a camera tilted so the top
+    // of its view is 8% narrower each side: the image shown is the rectified view, its pixels are
+    // read through the view's calibration, and a class trained by a click on a sweet there is
+    // located where the sweet lies on the table.
+    void rectify_showsTheRectifiedView_andReadsItsPixelsOnTheTablePlane() {
+        const cv::Mat photo =
+            cv::imread((kOpencvData + "smarties.png").toStdString(), cv::IMREAD_GRAYSCALE);
+        const float w = float(photo.cols), h = float(photo.rows), d = 0.08f * w;
+        const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+        const cv::Point2f to[4] = {{d, 0}, {w - d, 0}, {w, h}, {0, h}};
+        const cv::Mat H = cv::getPerspectiveTransform(from, to);  // photograph -> tilted camera
+        cv::Mat tilted;
+        cv::warpPerspective(photo, tilted, H, photo.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        const QString tilted_png = dir_.filePath("smarties-tilted.png");
+        QVERIFY(cv::imwrite(tilted_png.toStdString(), tilted));
+        Calibration c = photoCalibration();
+        const cv::Mat Hi = H.inv();
+        Eigen::Matrix3d H_photo_tilted;
+        for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) H_photo_tilted(r, k) = Hi.at<double>(r, k);
+        c.model = CalibrationModel::Homography;
+        c.H_base_px = photoCalibration().H_base_px * H_photo_tilted;
+        c.H_base_px /= c.H_base_px(2, 2);
+        c.image_width = photo.cols;
+        c.image_height = photo.rows;
+        c.rectify = true;
+        c.save(dir_.filePath("tilted-cal.yml").toStdString());
+        QVERIFY(s_->loadCameraCalibration(dir_.filePath("tilted-cal.yml")));
+        QVERIFY(s_->openImage(tilted_png));
+        QVERIFY2(s_->frameProblem().isEmpty(), qPrintable(s_->frameProblem()));
+
+        const RectifiedView rv = rectifiedView(c);
+        QCOMPARE(view()->image().size(),
+                 QSize(rv.calibration.image_width, rv.calibration.image_height));
+        QVERIFY(view()->image().size() != QSize(photo.cols, photo.rows));
+        const cv::Mat q = H * (cv::Mat_<double>(3, 1) << kSweet.x(), kSweet.y(), 1);
+        const Eigen::Vector2d sweet_view =
+            rv.toView({q.at<double>(0) / q.at<double>(2), q.at<double>(1) / q.at<double>(2)});
+        const Eigen::Vector2d sweet_base = photoCalibration().pixelToBase({kSweet.x(), kSweet.y()});
+        const std::optional<QPointF> read = s_->pixelToBase({sweet_view.x(), sweet_view.y()});
+        QVERIFY(read);
+        QVERIFY(std::hypot(read->x() - sweet_base.x(), read->y() - sweet_base.y()) < 1e-6);
+
+        QVERIFY(s_->trainClassAt("TILTED", {sweet_view.x(), sweet_view.y()}));
+        double nearest_mm = INFINITY;
+        for (const RunInstance& i : s_->lastRun()) {
+            if (i.model != "TILTED") continue;
+            const Eigen::Vector3d t = i.X_base_obj.translation();
+            nearest_mm =
+                std::min(nearest_mm, std::hypot(t.x() - sweet_base.x(), t.y() - sweet_base.y()));
+        }
+        qInfo("the trained sweet located %.3f mm from its circle fit", nearest_mm);
+        QVERIFY(nearest_mm < 1.0);  // the soft shadow's bias: up to 2 px = 0.5 mm (RealPhotoTest)
+        QTest::keyClick(w_.get(), Qt::Key_Z, Qt::ControlModifier);  // the class trained, undone
+        QVERIFY(!s_->hasClass("TILTED"));
     }
 
     // "Simulated cell" returns to the simulated camera, its own calibration and teaching.

@@ -5,18 +5,36 @@
 //  - a calibration with a lens: the image is undistorted before anything reads pixels from it,
 //    so training on a photograph through a strongly distorting lens puts the part's centre C
 //    where an ideal camera sees it (the distortion moves it by about 14 px);
-//  - `locate` does not undistort yet, so it refuses a calibration with a lens.
+//  - a calibration that rectifies: a tilted camera's image is resampled onto the table plane
+//    before training and locating, so a part away from where it was trained is located at its
+//    own scale and place (and reported in the camera image's pixels).
 #include <QRegularExpression>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "CliRunner.h"
+#include "calib/Calibration.h"
 #include "calib/CalibrationPairsCsv.h"
 #include "camera/LensModel.h"
 
+using visguide::Calibration;
 using visguide::LensModel;
 
 namespace {
+
+// A tilted camera's view of a 1280x1024 image: the top edge narrower by `share` of the width on
+// each side (ideal pixel -> tilted pixel).
+cv::Matx33d keystone(double share) {
+    const float w = 1280, h = 1024, d = static_cast<float>(share) * w;
+    const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    const cv::Point2f to[4] = {{d, 0}, {w - d, 0}, {w, h}, {0, h}};
+    return cv::getPerspectiveTransform(from, to);
+}
+
+cv::Point2d apply(const cv::Matx33d& H, const cv::Point2d& p) {
+    const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1);
+    return {q[0] / q[2], q[1] / q[2]};
+}
 
 // C = (u, v) px from `train`'s line.
 cv::Point2d trainedCentre(const CliRun& r) {
@@ -180,6 +198,116 @@ class CalibratedImageTest : public QObject {
                                 doc["instances"][0]["v"].get<double>());
         qInfo("located through the lens at (%.3f, %.3f)", found.x, found.y);
         QVERIFY2(cv::norm(found - c_ideal) < 0.1, qPrintable(QString::fromUtf8(r.out)));
+    }
+
+    // A camera tilted so the top of its view is 8% narrower each side than the bottom: the
+    // sample pairs as it measures them, the LIG trained where the sample trains it and located
+    // 300 px right and 250 px down of there. Rectified (`calibrate --rectify`), the part is
+    // located where it lies to hundredths of a millimetre and at scale 1; as the camera sees
+    // it, the perspective between the two places shows as a scale and a position error.
+    void rectify_tiltedCamera_locatesAtThePartsOwnScaleAndPlace() {
+        const cv::Matx33d H = keystone(0.08);
+        std::vector<visguide::CalibrationPair> pairs =
+            visguide::CalibrationPairsCsv::read((samplesCell() + "/calib_pairs.csv").toStdString());
+        for (auto& pr : pairs) {
+            const cv::Point2d q = apply(H, {pr.uv.x(), pr.uv.y()});
+            pr.uv = {q.x, q.y};
+        }
+        const QString tilted_pairs = p("tilted_pairs.csv");
+        {
+            QFile f(tilted_pairs);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray::fromStdString(visguide::CalibrationPairsCsv::format(pairs)));
+        }
+        const cv::Mat ideal = cv::imread(image_.toStdString(), cv::IMREAD_GRAYSCALE);
+        const cv::Point2d shift(300, 250);
+        cv::Mat moved;
+        cv::warpAffine(ideal, moved, cv::Matx23d(1, 0, shift.x, 0, 1, shift.y), ideal.size(),
+                       cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        const QString train_png = p("tilted-train.png"), scene_png = p("tilted-scene.png");
+        for (const auto& [from, to] : {std::pair{ideal, train_png}, std::pair{moved, scene_png}}) {
+            cv::Mat tilted;
+            cv::warpPerspective(from, tilted, H, from.size(), cv::INTER_LINEAR,
+                                cv::BORDER_REPLICATE);
+            QVERIFY(cv::imwrite(to.toStdString(), tilted));
+        }
+
+        CliRun r;
+        QStringList a{"train",   "--db", p("ideal-lig.db"), "--name",  "LIG",
+                      "--image", image_, "--calib",         cal_sized_};
+        VG_OK(r, a);
+        const cv::Point2d c_ideal = trainedCentre(r);
+        const Calibration ideal_cal = Calibration::load(cal_sized_.toStdString());
+        const Eigen::Vector2d truth_xy =
+            ideal_cal.pixelToBase({c_ideal.x + shift.x, c_ideal.y + shift.y});
+        const cv::Point2d truth_uv = apply(H, c_ideal + shift);
+
+        struct Seen {
+            double mm = 0, scale = 0, px = 0;
+        };
+        auto locateThrough = [&](bool rectify, Seen& s) {
+            const QString tag = rectify ? "rect" : "seen";
+            const QString cal = p("tilted-" + tag + ".yml"), db = p("tilted-" + tag + ".db");
+            CliRun c;
+            QStringList args{"calibrate", "--pairs",    tilted_pairs,   "--out",    cal,
+                             "--model",   "homography", "--image-size", "1280,1024"};
+            if (rectify) args << "--rectify";
+            VG_OK(c, args);
+            if (rectify) QVERIFY2(c.out.contains("rectified view"), c.out.constData());
+            args = QStringList{"train",   "--db",    db,        "--name", "LIG",
+                               "--image", train_png, "--calib", cal};
+            VG_OK(c, args);
+            args =
+                QStringList{"locate", "--json", "--db", db, "--calib", cal, "--image", scene_png};
+            VG_OK(c, args);
+            const nlohmann::json doc = nlohmann::json::parse(c.out.toStdString());
+            QCOMPARE(int(doc["instances"].size()), 1);
+            const nlohmann::json& in = doc["instances"][0];
+            s.mm = std::hypot(in["x"].get<double>() - truth_xy.x(),
+                              in["y"].get<double>() - truth_xy.y());
+            s.scale = std::abs(in["scale"].get<double>() - 1);
+            s.px =
+                std::hypot(in["u"].get<double>() - truth_uv.x, in["v"].get<double>() - truth_uv.y);
+            QCOMPARE(doc["width"].get<int>(), 1280);
+        };
+        Seen seen, rect;
+        locateThrough(false, seen);
+        if (QTest::currentTestFailed()) return;
+        locateThrough(true, rect);
+        if (QTest::currentTestFailed()) return;
+        qInfo(
+            "as seen: %.4f mm, scale off %.4f, %.3f px; rectified: %.4f mm, scale off %.4f, "
+            "%.3f px",
+            seen.mm, seen.scale, seen.px, rect.mm, rect.scale, rect.px);
+        QVERIFY(rect.mm < 0.05);
+        QVERIFY(rect.scale < 0.002);
+        QVERIFY(rect.px < 0.3);  // u, v in the camera image's pixels
+        QVERIFY(seen.mm > 3 * rect.mm);
+        QVERIFY(seen.scale > 0.01);
+    }
+
+    // --rectify needs the image size (a calibration from pairs alone knows none), and a view
+    // the camera sees too obliquely is refused; nothing is written either way.
+    void rectify_withoutImageSizeOrTooOblique_isRefused() {
+        const QString out = p("never.yml");
+        CliRun r = vg({"calibrate", "--pairs", samplesCell() + "/calib_pairs.csv", "--out", out,
+                       "--rectify"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.errLine().contains("--image-size"), qPrintable(r.errLine()));
+        QVERIFY(!QFile::exists(out));
+        // Pairs whose homography puts the far edge of the view nearly at the horizon.
+        const QString steep = p("steep_pairs.csv");
+        QFile f(steep);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(
+            "u,v,x,y\n0,0,-2000,4000\n1279,0,2000,4000\n0,1023,-20,0\n1279,1023,20,0\n"
+            "640,512,0,36\n");
+        f.close();
+        r = vg({"calibrate", "--pairs", steep, "--out", out, "--model", "homography",
+                "--image-size", "1280,1024", "--rectify"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.errLine().contains("obliquely"), qPrintable(r.errLine()));
+        QVERIFY(!QFile::exists(out));
     }
 
     // Issue 10: a backlit photograph of identical flat parts on a light table, with the

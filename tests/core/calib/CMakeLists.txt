@@ -10,3 +10,5 @@ target_link_libraries(calib_pairs_generator PRIVATE visguide::calib visguide::ca
 target_compile_definitions(calib_pairs_generator PRIVATE VISGUIDE_SAMPLES_DIR="${VISGUIDE_SAMPLES_DIR}")
 visguide_add_test(LensCalibrationTest SOURCES LensCalibrationTest.cpp LIBS visguide::calib opencv_imgcodecs LABELS calib)
 visguide_add_test(CalibratedImagesTest SOURCES CalibratedImagesTest.cpp LIBS visguide::calib LABELS calib)
+visguide_add_test(RectifiedViewTest SOURCES RectifiedViewTest.cpp
+  LIBS visguide::calib visguide::camera visguide::scene visguide::vision LABELS calib)

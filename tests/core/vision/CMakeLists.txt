@@ -5,7 +5,7 @@ visguide_add_test(SegmenterTest SOURCES SegmenterTest.cpp LIBS visguide::vision 
   LABELS vision)
 visguide_add_test(GreyImageTest SOURCES GreyImageTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
   LABELS vision)
-visguide_add_test(RealPhotoTest SOURCES RealPhotoTest.cpp LIBS visguide::vision ${OpenCV_LIBS}
+visguide_add_test(RealPhotoTest SOURCES RealPhotoTest.cpp LIBS visguide::vision visguide::calib ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json LABELS vision)
 target_compile_definitions(RealPhotoTest PRIVATE VISGUIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 visguide_add_test(ShapeModelJsonTest SOURCES ShapeModelJsonTest.cpp LIBS visguide::vision ${OpenCV_LIBS}

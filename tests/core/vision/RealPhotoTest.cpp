@@ -8,14 +8,17 @@
 // at while the real-image rules were written (silhouette edges, belt noise from belt pixels,
 // verification at half resolution, glare); the composed scenes were written afterwards and not
 // tuned on.
+#include <Eigen/Core>
 #include <QtTest>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core/eigen.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "calib/CalibratedImages.h"
 #include "vision/ObjectFinder.h"
 #include "vision/ShapeModel.h"
 
@@ -266,6 +269,68 @@ class RealPhotoTest : public QObject {
         const SweetMatch m = matchSweets(finder.find(tilted).instances, H);
         qInfo("%d of %d whole sweets found, %d false, worst %.2f px", m.whole_found, m.whole,
               m.false_reports, m.worst_px);
+        QCOMPARE(m.false_reports, 0);
+        QCOMPARE(m.whole_found, m.whole);
+        QVERIFY(m.worst_px < 3.0);
+    }
+
+    // The same tilted views through a calibration that rectifies (calibrate --rectify): its
+    // plane map is the keystone's inverse at 0.2 mm per photograph pixel, the sweet is trained
+    // in the rectified view as `train --at` takes it, and every whole sweet is found, none
+    // false, within the bound of the photograph as it is (its worst, 1.80 px against the circle
+    // fits, is the soft shadows' bias, which dominates here: 2.37 / 1.97 px rectified, 2.65 /
+    // 2.04 px as seen; tests/core/calib/RectifiedViewTest has the exact truth).
+    void find_smartiesThroughATiltedCameraRectified_everyWholeSweet_data() {
+        QTest::addColumn<double>("keystone");
+        QTest::newRow("5% each side") << 0.05;
+        QTest::newRow("10% each side") << 0.10;
+    }
+    void find_smartiesThroughATiltedCameraRectified_everyWholeSweet() {
+        QFETCH(double, keystone);
+        const cv::Mat image = readGrey(std::string(kOpencvData) + "smarties.png");
+        const cv::Matx33d H = keystoneOf(image.size(), keystone);
+        cv::Mat tilted;
+        cv::warpPerspective(image, tilted, H, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        Calibration calib;
+        calib.model = CalibrationModel::Homography;
+        Eigen::Matrix3d H_photo_tilted;
+        cv::cv2eigen(cv::Mat(H.inv()), H_photo_tilted);
+        calib.H_base_px = Eigen::Vector3d(0.2, 0.2, 1).asDiagonal() * H_photo_tilted;
+        calib.H_base_px /= calib.H_base_px(2, 2);
+        calib.image_width = image.cols;
+        calib.image_height = image.rows;
+        calib.rectify = true;
+        // What the camera saw of the photograph (the rest of the tilted image is made up by the
+        // warp's border rule): the region of interest, in the camera image's pixels.
+        std::vector<cv::Point2d> seen;
+        for (const cv::Point2d& c :
+             {cv::Point2d(1, 1), cv::Point2d(image.cols - 2, 1),
+              cv::Point2d(image.cols - 2, image.rows - 2), cv::Point2d(1, image.rows - 2)}) {
+            const cv::Vec3d q = H * cv::Vec3d(c.x, c.y, 1);
+            seen.emplace_back(q[0] / q[2], q[1] / q[2]);
+        }
+        calib.roi = RegionOfInterest(seen);
+        const CalibratedImages images(calib);
+        const cv::Mat view = images(tilted);
+        const cv::Vec3d at_tilted = H * cv::Vec3d(268, 117, 1);
+        const Eigen::Vector2d at_view =
+            images.toView({at_tilted[0] / at_tilted[2], at_tilted[1] / at_tilted[2]});
+        ObjectFinder finder;
+        finder.addModel(
+            ShapeModel::train("SWEET", view, Segmenter(), at(at_view.x(), at_view.y())));
+        std::vector<Instance> found = finder.find(view, images.roiMask(view.size())).instances;
+        // Through the camera image's pixels (as locate reports them) into the photograph's,
+        // where the truth was measured.
+        const cv::Matx33d H_photo = H.inv();
+        for (Instance& in : found) {
+            const Eigen::Vector2d uv = images.toSource({in.u, in.v});
+            const cv::Vec3d q = H_photo * cv::Vec3d(uv.x(), uv.y(), 1);
+            in.u = q[0] / q[2];
+            in.v = q[1] / q[2];
+        }
+        const SweetMatch m = matchSweets(found, cv::Matx33d::eye());
+        qInfo("rectified: %d of %d whole sweets found, %d false, worst %.2f px", m.whole_found,
+              m.whole, m.false_reports, m.worst_px);
         QCOMPARE(m.false_reports, 0);
         QCOMPARE(m.whole_found, m.whole);
         QVERIFY(m.worst_px < 3.0);
