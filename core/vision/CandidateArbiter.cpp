@@ -120,45 +120,56 @@ int CandidateArbiter::notBesideSoftLight(const Candidate& fd, const std::vector<
                  cv::Point(cvCeil(fd.pose.u / 2 + half) + 1, cvCeil(fd.pose.v / 2 + half) + 1)) &
         cv::Rect(0, 0, mask_.cols, mask_.rows);
     if (box.empty()) return static_cast<int>(belt.size());
-    const NearestMaterial near = nearestDeepMaterial(box, partLevel(material));
+    const cv::Mat deep = deepMaterial(box);
+    const float lit_below = static_cast<float>((1 - kLitFraction) * partLevel(material));
     const double reach = kGlareReach * std::sqrt(M.area()) * fd.pose.s / 2;
     int open = 0;
     for (const cv::Point& p : belt) {
-        const bool beside = box.contains(p) && near.lit.at<uchar>(p - box.tl()) &&
-                            near.dist.at<float>(p - box.tl()) <= reach;
+        const bool beside =
+            box.contains(p) && nearestDeepIsLit(deep, box.tl(), p, reach, lit_below);
         open += beside ? 0 : 1;
     }
     return open;
 }
 
-CandidateArbiter::NearestMaterial CandidateArbiter::nearestDeepMaterial(const cv::Rect& box,
-                                                                        double part_level) const {
-    // Deep: no belt within kSoftDepthPx (a sharp edge's blur is gone there).
+cv::Mat CandidateArbiter::deepMaterial(const cv::Rect& box) const {
     cv::Mat deep;
     const int d = 2 * kSoftDepthPx + 1;
     cv::erode(mask_(box), deep, cv::getStructuringElement(cv::MORPH_RECT, {d, d}), {-1, -1}, 1,
               cv::BORDER_CONSTANT, cv::Scalar(0));
-    NearestMaterial out;
-    cv::Mat labels;
-    cv::distanceTransform(deep == 0, out.dist, labels, cv::DIST_L2, cv::DIST_MASK_5,
-                          cv::DIST_LABEL_PIXEL);
-    // Each deep pixel carries its own label: whether it is lit, by label.
-    std::vector<uchar> litOf(static_cast<size_t>(box.area()) + 1, 0);
-    const float lit_below = static_cast<float>((1 - kLitFraction) * part_level);
-    for (int y = 0; y < box.height; ++y) {
-        const float* n = normalized_.ptr<float>(box.y + y) + box.x;
-        const uchar* dp = deep.ptr<uchar>(y);
-        const int* lb = labels.ptr<int>(y);
-        for (int x = 0; x < box.width; ++x)
-            if (dp[x] && n[x] < lit_below) litOf[static_cast<size_t>(lb[x])] = 1;
+    return deep;
+}
+
+bool CandidateArbiter::nearestDeepIsLit(const cv::Mat& deep, const cv::Point& box_tl,
+                                        const cv::Point& p, double reach, float lit_below) const {
+    const cv::Point q = p - box_tl;
+    const int r = static_cast<int>(std::floor(reach));
+    double best = reach * reach;
+    bool found = false, lit = false;
+    auto consider = [&](int x, int y) {
+        if (x < 0 || y < 0 || x >= deep.cols || y >= deep.rows || !deep.at<uchar>(y, x)) return;
+        const double d2 = double(x - q.x) * (x - q.x) + double(y - q.y) * (y - q.y);
+        if (d2 > best || (found && d2 == best)) return;
+        best = d2;
+        found = true;
+        lit = normalized_.at<float>(box_tl.y + y, box_tl.x + x) < lit_below;
+    };
+    // Square rings of radius k hold no pixel nearer than k: stop once k passes the best.
+    for (int k = 0; k <= r && !(found && double(k) * k > best); ++k) {
+        if (k == 0) {
+            consider(q.x, q.y);
+            continue;
+        }
+        for (int t = -k; t <= k; ++t) {
+            consider(q.x + t, q.y - k);
+            consider(q.x + t, q.y + k);
+            if (t != -k && t != k) {
+                consider(q.x - k, q.y + t);
+                consider(q.x + k, q.y + t);
+            }
+        }
     }
-    out.lit.create(box.size(), CV_8U);
-    for (int y = 0; y < box.height; ++y) {
-        const int* lb = labels.ptr<int>(y);
-        uchar* o = out.lit.ptr<uchar>(y);
-        for (int x = 0; x < box.width; ++x) o[x] = litOf[static_cast<size_t>(lb[x])];
-    }
-    return out;
+    return found && lit;
 }
 
 void CandidateArbiter::maskGradient(int x, int y, double& gx, double& gy) const {

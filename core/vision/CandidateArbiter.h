@@ -69,13 +69,14 @@ class CandidateArbiter {
                            const std::vector<cv::Point>& material) const;
     // The median level (on normalized_) of the candidate's interior samples on material.
     double partLevel(const std::vector<cv::Point>& material) const;
-    // Over `box` (level 1), for each pixel: the distance to the nearest material pixel with no
-    // belt within kSoftDepthPx, and whether that pixel is lit (see above).
-    struct NearestMaterial {
-        cv::Mat dist;  // CV_32F, level-1 px
-        cv::Mat lit;   // CV_8U, 0 or 1
-    };
-    NearestMaterial nearestDeepMaterial(const cv::Rect& box, double part_level) const;
+    // Material of the candidate's box with no belt within kSoftDepthPx (the box's outside counts
+    // as belt), CV_8U 0 / 255.
+    cv::Mat deepMaterial(const cv::Rect& box) const;
+    // Whether the deep pixel nearest to p (Euclidean, within `reach`) is lit below `lit_below`
+    // on N's scale; false when none lies within reach. Searched in squares around p, nearest
+    // first, for the few belt samples that ask (no distance transform of the box per candidate).
+    bool nearestDeepIsLit(const cv::Mat& deep, const cv::Point& box_tl, const cv::Point& p,
+                          double reach, float lit_below) const;
     // Whether a bright pixel lies within `rim` (Euclidean, level-1 px) of p: looked up around
     // the few belt pixels that ask, not by a distance transform of the whole frame per image.
     bool nearBrightPixel(const cv::Point& p, double rim) const;
