@@ -57,6 +57,14 @@ double CalibratedImages::angleToSourceDeg(const Eigen::Vector2d& view_px, double
 
 RegionOfInterest CalibratedImages::toView(const RegionOfInterest& source_roi,
                                           const std::string& what) const {
+    if (!images_->rectifies()) return source_roi;  // checked against each image as it comes
+    // Its vertices are the camera image's, and the view holds nothing beyond that image.
+    const Calibration& source = images_->sourceCalibration();
+    try {
+        source_roi.requireInside(source.image_width, source.image_height);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(what + ": " + e.what());
+    }
     try {
         return images_->toView(source_roi);
     } catch (const std::invalid_argument& e) {

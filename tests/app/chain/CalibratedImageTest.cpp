@@ -269,6 +269,12 @@ class CalibratedImageTest : public QObject {
             s.px =
                 std::hypot(in["u"].get<double>() - truth_uv.x, in["v"].get<double>() - truth_uv.y);
             QCOMPARE(doc["width"].get<int>(), 1280);
+            // A region is given in the camera image's pixels, and refused beyond that image as
+            // without rectification (the view's margin holds nothing the camera saw).
+            const CliRun out = vg({"locate", "--db", db, "--calib", cal, "--image", scene_png,
+                                   "--roi", "0,924,100,101"});
+            QCOMPARE(out.code, 2);
+            QVERIFY2(out.errLine().contains("outside"), qPrintable(out.errLine()));
         };
         Seen seen, rect;
         locateThrough(false, seen);
