@@ -476,68 +476,99 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyReg
 
         // Track down the pyramid by pattern search.
         const bool round = M.isRound();
+        // A top-level candidate converged onto a part claims it: the coarse candidates near it
+        // are not tracked (they would reach the same pose). When the claimer then fails lower
+        // down (a glare spot's edges drew it off the part), they are tracked after all.
+        struct Claim {
+            MatchPose claimer;
+            std::vector<MatchPose> suppressed;
+        };
         // Starting at the top level itself: the spread response is flat over +-1 px there, and
         // the unspread score's basin at the next level is only about as wide.
-        for (int l = top; l >= std::min(1, top); --l) {
-            const auto tl = Clock::now();
-            const Level& L = levels[static_cast<size_t>(l)];
-            const TrackPoints& pts =
-                P.track_points[static_cast<size_t>(std::min(l, M.levels() - 1))];
-            const double r = M.radius() / (1 << l);
-            // At the top level, in coarse score order: a candidate starting near (position and
-            // angle) where a better one has converged onto a part is not tracked; it would reach
-            // the same pose and be dropped as a duplicate below.
-            std::vector<MatchPose> claimed;
-            std::vector<MatchPose> turned;  // tracked candidates turned by a near-symmetric turn
-            const TrackLimits track{r, round, settings_.scale_min, settings_.scale_max};
-            const double modulus = M.angleModulusDeg() * CV_PI / 180;
-            const double same_angle = kClaimAngleSteps * P.angle_step;
-            auto isClaimed = [&](const MatchPose& c) {
-                for (const auto& k : claimed) {
-                    if (std::hypot(k.u - c.u, k.v - c.v) >= kClaimRadius * M.radius()) continue;
-                    if (round ||
-                        std::fabs(angleDifference(c.theta, k.theta, modulus)) <= same_angle)
-                        return true;
+        auto trackDown = [&](std::vector<MatchPose>& cands, std::vector<Claim>& claims) {
+            for (int l = top; l >= std::min(1, top); --l) {
+                const auto tl = Clock::now();
+                const Level& L = levels[static_cast<size_t>(l)];
+                const TrackPoints& pts =
+                    P.track_points[static_cast<size_t>(std::min(l, M.levels() - 1))];
+                const double r = M.radius() / (1 << l);
+                // At the top level, in coarse score order: a candidate starting near (position and
+                // angle) where a better one has converged onto a part is not tracked; it would
+                // reach the same pose and be dropped as a duplicate below.
+                // Tracked candidates turned by a near-symmetric turn.
+                std::vector<MatchPose> turned;
+                const TrackLimits track{r, round, settings_.scale_min, settings_.scale_max};
+                const double modulus = M.angleModulusDeg() * CV_PI / 180;
+                const double same_angle = kClaimAngleSteps * P.angle_step;
+                auto claimOf = [&](const MatchPose& c) -> Claim* {
+                    for (Claim& k : claims) {
+                        const MatchPose& o = k.claimer;
+                        if (std::hypot(o.u - c.u, o.v - c.v) >= kClaimRadius * M.radius()) continue;
+                        if (round ||
+                            std::fabs(angleDifference(c.theta, o.theta, modulus)) <= same_angle)
+                            return &k;
+                    }
+                    return nullptr;
+                };
+                for (auto& c : cands) {
+                    if (l == top) {
+                        if (Claim* k = claimOf(c)) {
+                            k->suppressed.push_back(c);
+                            c.score = -1;
+                            continue;
+                        }
+                    }
+                    // Below the top level the pose comes from the level above to within about half
+                    // a pixel here: the search starts at half the top level's steps.
+                    const double start_step = l == top ? 2.0 : 1.0;
+                    patternSearch(L, l, pts, track, start_step, c);
+                    if (l != top || c.score < settings_.track_score_top) continue;
+                    claims.push_back({c, {}});
+                    for (const MatchPose& q :
+                         turnedAlternatives(L, l, pts, track, start_step, P.near_turns, c))
+                        turned.push_back(q);
                 }
-                return false;
-            };
-            for (auto& c : cands) {
-                if (l == top && isClaimed(c)) {
-                    c.score = -1;
-                    continue;
+                cands.insert(cands.end(), turned.begin(), turned.end());
+                // Drop weak candidates and duplicates that converged onto one part, keeping another
+                // orientation of it that scores nearly as well (kAlternativeScoreMargin).
+                std::sort(cands.begin(), cands.end(),
+                          [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
+                std::vector<MatchPose> kept;
+                for (const auto& c : cands) {
+                    if (c.score < (l == top ? settings_.track_score_top : settings_.track_score))
+                        continue;
+                    bool dup = false;
+                    for (const auto& k : kept) {
+                        if (std::hypot(k.u - c.u, k.v - c.v) >= kSamePartRadius * M.radius())
+                            continue;
+                        // Over the whole turn: a symmetric part's turns fit its edges differently.
+                        dup = dup || round || c.score < k.score - kAlternativeScoreMargin ||
+                              std::fabs(angleDifference(c.theta, k.theta, 2 * CV_PI)) <= same_angle;
+                    }
+                    if (!dup) kept.push_back(c);
                 }
-                // Below the top level the pose comes from the level above to within about half
-                // a pixel here: the search starts at half the top level's steps.
-                const double start_step = l == top ? 2.0 : 1.0;
-                patternSearch(L, l, pts, track, start_step, c);
-                if (l != top || c.score < settings_.track_score_top) continue;
-                claimed.push_back(c);
-                for (const MatchPose& q :
-                     turnedAlternatives(L, l, pts, track, start_step, P.near_turns, c))
-                    turned.push_back(q);
+                cands = std::move(kept);
+                const double ms = msSince(tl);
+                result.per_level_ms[static_cast<size_t>(l)] += ms;
+                timing.track_ms += ms;
             }
-            cands.insert(cands.end(), turned.begin(), turned.end());
-            // Drop weak candidates and duplicates that converged onto one part, keeping another
-            // orientation of it that scores nearly as well (kAlternativeScoreMargin).
+        };
+        std::vector<Claim> claims;
+        trackDown(cands, claims);
+        std::vector<MatchPose> retry;
+        for (const Claim& k : claims) {
+            const bool survived = std::any_of(cands.begin(), cands.end(), [&](const MatchPose& c) {
+                return std::hypot(c.u - k.claimer.u, c.v - k.claimer.v) <
+                       kSamePartRadius * M.radius();
+            });
+            if (!survived) retry.insert(retry.end(), k.suppressed.begin(), k.suppressed.end());
+        }
+        if (!retry.empty()) {
+            std::vector<Claim> retry_claims;
+            trackDown(retry, retry_claims);
+            cands.insert(cands.end(), retry.begin(), retry.end());
             std::sort(cands.begin(), cands.end(),
                       [](const MatchPose& a, const MatchPose& b) { return a.score > b.score; });
-            std::vector<MatchPose> kept;
-            for (const auto& c : cands) {
-                if (c.score < (l == top ? settings_.track_score_top : settings_.track_score))
-                    continue;
-                bool dup = false;
-                for (const auto& k : kept) {
-                    if (std::hypot(k.u - c.u, k.v - c.v) >= kSamePartRadius * M.radius()) continue;
-                    // Over the whole turn: a symmetric part's turns fit its edges differently.
-                    dup = dup || round || c.score < k.score - kAlternativeScoreMargin ||
-                          std::fabs(angleDifference(c.theta, k.theta, 2 * CV_PI)) <= same_angle;
-                }
-                if (!dup) kept.push_back(c);
-            }
-            cands = std::move(kept);
-            const double ms = msSince(tl);
-            result.per_level_ms[static_cast<size_t>(l)] += ms;
-            timing.track_ms += ms;
         }
 
         for (const auto& c : cands) {  // best first: a part's alternatives follow its best pose

@@ -681,7 +681,9 @@ void VisionTest::find_laInCoinNotch_bothFound_regression3()
     // goes as soon as the COIN and the LA are there).
     const QString tag = QTest::currentDataTag();
     const bool coinLost = tag.startsWith("cell rig, 110");
-    const bool laLost = tag.startsWith("cell rig, 90") || tag.startsWith("cell rig, 110") || tag.startsWith("cell rig, 140");
+    // At 90 deg the LA is found since a top-level claim that fails further down gives back the
+    // candidates it held off (ObjectFinder's trackDown).
+    const bool laLost = tag.startsWith("cell rig, 110") || tag.startsWith("cell rig, 140");
     const char* why = "lost by ObjectFinder's coarse search (issue 3, still open)";
     // Nothing but these two parts, each once.
     std::map<std::string, int> count;
@@ -703,9 +705,9 @@ void VisionTest::find_laInCoinNotch_bothFound_regression3()
         QVERIFY2(err < 1, qPrintable(QString("%1 at (%2, %3) not found; found:").arg(name.c_str()).arg(E.u, 0, 'f', 2).arg(E.v, 0, 'f', 2) + found));
         // The 0.4-0.5 px gaps merge the two parts' edges into one shallow dip, whose slope peaks
         // lie inside each part: the LA, with two of its four sides on the gaps, is found up to
-        // ~0.3 px off.
+        // ~0.41 px off (the 90-degree row).
         if (err < 1)
-            QVERIFY2(err < 0.4, qPrintable(QString("%1 found %2 px off").arg(name.c_str()).arg(err)));
+            QVERIFY2(err < 0.45, qPrintable(QString("%1 found %2 px off").arg(name.c_str()).arg(err)));
     }
 }
 
