@@ -11,4 +11,4 @@ target_compile_definitions(calib_pairs_generator PRIVATE VISGUIDE_SAMPLES_DIR="$
 visguide_add_test(LensCalibrationTest SOURCES LensCalibrationTest.cpp LIBS visguide::calib opencv_imgcodecs LABELS calib)
 visguide_add_test(CalibratedImagesTest SOURCES CalibratedImagesTest.cpp LIBS visguide::calib LABELS calib)
 visguide_add_test(RectifiedViewTest SOURCES RectifiedViewTest.cpp
-  LIBS visguide::calib visguide::camera visguide::scene visguide::vision LABELS calib)
+  LIBS visguide::calib visguide::camera visguide::scene visguide::vision opencv_imgcodecs LABELS calib)

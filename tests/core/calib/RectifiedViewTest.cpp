@@ -4,9 +4,12 @@
 // similarity pose holds across the view and the scale it measures is the part's own.
 #include <QtTest>
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "calib/CalibratedImages.h"
+#include "calib/CalibrationFit.h"
+#include "calib/LensCalibration.h"
 #include "calib/RectifiedView.h"
 #include "camera/CameraModel.h"
 #include "camera/SceneRenderer.h"
@@ -142,6 +145,26 @@ LocateErrors locateAcrossTheView(const CameraModel& cam, bool rectify) {
     return e;
 }
 
+// opencv-doc's chessboard series (640x480, 9x6 inner corners), shipped by Debian.
+const std::string kChessboards = "/usr/share/doc/opencv-doc/examples/data/";
+const std::vector<std::string> kChessboardViews = {"01", "02", "03", "04", "05", "06", "07",
+                                                   "08", "09", "11", "12", "13", "14"};
+const ChessboardSpec kBoard{{9, 6}, 25.0};
+
+cv::Mat chessboard(const std::string& view) {
+    return cv::imread(kChessboards + "left" + view + ".jpg", cv::IMREAD_GRAYSCALE);
+}
+
+// RMS (px of `calib`'s image) of the board's corners found at `uv`, mapped through `calib`,
+// against where they lie on the board.
+double boardResidualPx(const Calibration& calib, const std::vector<cv::Point2f>& uv) {
+    const std::vector<cv::Point3f> board = kBoard.boardPoints();
+    double ss = 0;
+    for (size_t k = 0; k < uv.size(); ++k)
+        ss += (calib.pixelToBase({uv[k].x, uv[k].y}) - V2(board[k].x, board[k].y)).squaredNorm();
+    return std::sqrt(ss / double(uv.size())) / calib.mmPerPixel();
+}
+
 }  // namespace
 
 class RectifiedViewTest : public QObject {
@@ -223,6 +246,66 @@ class RectifiedViewTest : public QObject {
         no_size.replace(no_size.find("image_height: 1024"), 18, "image_height: 0");
         no_size.insert(no_size.find("rectify"), "pairs_centre_px: [ 640., 512. ]\n");
         QVERIFY_EXCEPTION_THROWN(Calibration::fromYaml(no_size), std::runtime_error);
+    }
+
+    // Real photographs of a tilted chessboard: the lens calibrated on the other views of the
+    // series (this one held out), the board's plane map fitted from its undistorted corners,
+    // and the photograph rectified onto the board with the lens in one remap. The corners found
+    // again in the view lie where the view's similarity puts the board's, to about a tenth of a
+    // pixel; in the photograph itself a similarity misses them by pixels (perspective, lens).
+    void realChessboard_rectifiedWithItsLens_cornersOnTheBoardsGrid_data() {
+        QTest::addColumn<QString>("view");
+        for (const std::string& v : kChessboardViews)
+            QTest::newRow(v.c_str()) << QString(v.c_str());
+    }
+    void realChessboard_rectifiedWithItsLens_cornersOnTheBoardsGrid() {
+        QFETCH(QString, view);
+        const cv::Mat photo = chessboard(view.toStdString());
+        if (photo.empty()) QSKIP("opencv-doc's chessboard series is not installed");
+        std::vector<cv::Mat> others;
+        std::vector<std::string> names;
+        for (const std::string& v : kChessboardViews)
+            if (v != view.toStdString()) {
+                others.push_back(chessboard(v));
+                names.push_back("left" + v + ".jpg");
+            }
+        const LensModel lens = LensCalibration::calibrate(others, names, kBoard).lens;
+        const std::vector<cv::Point2f> seen =
+            LensCalibration::findCorners(photo, kBoard.inner_corners);
+        QCOMPARE(seen.size(), size_t(54));
+        const std::vector<cv::Point3f> board = kBoard.boardPoints();
+        std::vector<CalibrationPair> pairs, raw_pairs;
+        for (size_t k = 0; k < seen.size(); ++k) {
+            const V2 xy(board[k].x, board[k].y);
+            pairs.push_back({lens.undistortPoint({seen[k].x, seen[k].y}), xy});
+            raw_pairs.push_back({{seen[k].x, seen[k].y}, xy});
+        }
+        Calibration c = CalibrationFit::fit(pairs, CalibrationModel::Homography, 0, photo.cols,
+                                            photo.rows, "board");
+        c.lens = lens;
+        c.rectify = true;
+        std::optional<CalibratedImages> images;
+        try {
+            images.emplace(c);
+        } catch (const CalibratedImageError& e) {
+            qInfo("left%s: %s", qPrintable(view), e.what());
+            QVERIFY(std::string(e.what()).find("obliquely") != std::string::npos);
+            return;  // the board seen so obliquely the view would be over 4x the photograph
+        }
+        const cv::Mat rectified = (*images)(photo);
+        const std::vector<cv::Point2f> found =
+            LensCalibration::findCorners(rectified, kBoard.inner_corners);
+        QCOMPARE(found.size(), size_t(54));
+        const double in_view = boardResidualPx(images->calibration(), found);
+        const Calibration similarity = CalibrationFit::fit(raw_pairs, CalibrationModel::Similarity,
+                                                           0, photo.cols, photo.rows, "board");
+        const double as_seen = boardResidualPx(similarity, seen);
+        qInfo(
+            "left%s: view %dx%d, corners %.3f px off the board's grid rectified, %.3f px as "
+            "photographed (a similarity)",
+            qPrintable(view), rectified.cols, rectified.rows, in_view, as_seen);
+        QVERIFY(in_view < 0.3);
+        QVERIFY(as_seen > 4 * in_view);
     }
 
     // The sample classes trained at the centre of a tilted camera's view and located at 12
