@@ -1,7 +1,6 @@
 # cell: the conveyor run time (issue 6) on top of the whole engine.
 visguide_add_core_module(cell
   SOURCES
-    ClearGripWindow.cpp
     Conveyor.cpp
     FingerCollisionCheck.cpp
     InterceptionPlanner.cpp

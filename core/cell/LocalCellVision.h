@@ -10,7 +10,7 @@
 #include <string>
 
 #include "cell/CellVision.h"
-#include "cell/ClearGripWindow.h"
+#include "picking/ClearGripWindow.h"
 #include "vision/BeltModel.h"
 #include "vision/ObjectFinder.h"
 #include "vision/Segmenter.h"

@@ -182,9 +182,9 @@ void ClearGripImage::prepareDimBlobs(const cv::Mat& levels, double edge_share) {
 
 ClearGripImage ClearGripImage::ofWindow(const cv::Mat& window_mask, cv::Point origin,
                                         double mm_per_px, double edge_share,
-                                        const cv::Mat& window_levels,
-                                        ClearGripTolerance tolerance) {
-    ClearGripImage out(window_mask, cv::Mat(), mm_per_px, edge_share, window_levels, tolerance);
+                                        const cv::Mat& window_levels, ClearGripTolerance tolerance,
+                                        const cv::Mat& window_roi) {
+    ClearGripImage out(window_mask, window_roi, mm_per_px, edge_share, window_levels, tolerance);
     out.origin_ = origin;
     return out;
 }

@@ -50,9 +50,11 @@ class ClearGripImage {
     // windows are still given in the image's pixels. Outside the window nothing is seen (as
     // beyond the image border), so the window must hold every finger position tested.
     // `window_levels`: the normalised image over the same window, or empty (as above).
+    // `window_roi`: the region of interest over the same window, or empty for all of it.
     static ClearGripImage ofWindow(const cv::Mat& window_mask, cv::Point origin, double mm_per_px,
                                    double edge_share, const cv::Mat& window_levels = cv::Mat(),
-                                   ClearGripTolerance tolerance = {});
+                                   ClearGripTolerance tolerance = {},
+                                   const cv::Mat& window_roi = cv::Mat());
 
     int width() const { return width_; }  // of the mask (the window's, for a window)
     int height() const { return height_; }

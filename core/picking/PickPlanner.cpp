@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "grasp/GripChoice.h"
+#include "picking/ClearGripWindow.h"
 #include "vision/BeltRegion.h"
 
 namespace visguide {
@@ -118,12 +119,23 @@ PickPlan PickPlanner::plan(const cv::Mat& image, const cv::Mat& configured_roi,
     out.belt_region_found = configured_roi.empty() && !roi.empty();
     out.segmentation = segmenter_.segment(grey, roi);
     out.find = finder_.find(grey, roi, ObjectFinder::EmptyRegion::WholeImage);  // looked above
-    const ClearGripImage clear_image(out.segmentation.mask, roi, calibration_.mmPerPixel(),
-                                     out.segmentation.edge_share, out.segmentation.normalized,
-                                     settings_.tolerance);
-    for (const Instance& instance : out.find.instances)
-        out.instances.push_back(planInstance(instance, clear_image, out.segmentation.belt_doubtful,
+    // Each instance's clear-grip test on a window around it cut from the frame's mask: only the
+    // pixels its grips' fingers can reach are prepared (picking/ClearGripWindow, as the
+    // conveyor's run does), not the whole frame.
+    const ClearGripWindow windows(segmenter_, calibration_);
+    for (const Instance& instance : out.find.instances) {
+        const ClassGrips* grips = classGrips(instance.model);
+        std::optional<ClearGripImage> window;
+        if (grips && !grips->grips.empty())
+            window = windows.cut(out.segmentation, roi, ClearGripWindow::reachMm(grips->grips),
+                                 instance, settings_.tolerance);
+        if (!window)  // no grip to test (planInstance says so), or nothing of it in view
+            window = ClearGripImage::ofWindow(
+                cv::Mat::zeros(1, 1, CV_8U), {-1, -1}, calibration_.mmPerPixel(),
+                out.segmentation.edge_share, cv::Mat(), settings_.tolerance);
+        out.instances.push_back(planInstance(instance, *window, out.segmentation.belt_doubtful,
                                              out.segmentation.belt_doubt, reach));
+    }
     out.total_ms = msSince(t0);
     return out;
 }

@@ -5,9 +5,9 @@
 #include <QtTest>
 
 #include "camera/SceneRenderer.h"
-#include "cell/ClearGripWindow.h"
 #include "cell/SampleCell.h"
 #include "grasp/GripChoice.h"
+#include "picking/ClearGripWindow.h"
 #include "scene/PartLibrary.h"
 #include "vision/ObjectFinder.h"
 #include "vision/Segmenter.h"

@@ -1,4 +1,4 @@
-#include "cell/ClearGripWindow.h"
+#include "picking/ClearGripWindow.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +39,17 @@ std::optional<ClearGripImage> ClearGripWindow::prepare(const cv::Mat& image, con
     const cv::Mat mask = segmenter_.maskInWindow(image, belt, roi, &levels);
     return ClearGripImage::ofWindow(mask, roi.tl(), calib_.mmPerPixel(), maskEdgeShare(belt),
                                     levels);
+}
+
+std::optional<ClearGripImage> ClearGripWindow::cut(const Segmentation& frame, const cv::Mat& roi,
+                                                   double reach_mm, const Instance& inst,
+                                                   ClearGripTolerance tolerance) const {
+    const cv::Rect win = window(inst, reach_mm, frame.mask.size());
+    if (win.empty()) return std::nullopt;
+    return ClearGripImage::ofWindow(
+        frame.mask(win).clone(), win.tl(), calib_.mmPerPixel(), frame.edge_share,
+        frame.normalized.empty() ? cv::Mat() : frame.normalized(win).clone(), tolerance,
+        roi.empty() ? cv::Mat() : roi(win).clone());
 }
 
 }  // namespace visguide

@@ -41,6 +41,12 @@ class ClearGripWindow {
     // the clear-grip test in the image's pixels; nothing when the window lies outside the image.
     std::optional<ClearGripImage> prepare(const cv::Mat& image, const BeltModel& belt,
                                           double reach_mm, const Instance& inst) const;
+    // The same window cut from a segmentation of the whole frame (its mask and levels) and the
+    // frame's region of interest (`roi`, empty for all of it), for a caller that segmented the
+    // frame anyway (PickPlanner): only the window's pixels are prepared.
+    std::optional<ClearGripImage> cut(const Segmentation& frame, const cv::Mat& roi,
+                                      double reach_mm, const Instance& inst,
+                                      ClearGripTolerance tolerance = {}) const;
 
   private:
     const Segmenter& segmenter_;
