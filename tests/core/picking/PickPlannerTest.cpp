@@ -1,10 +1,12 @@
 // PickPlanner's decision for one image: a mask the segmenter doubts is no evidence of free belt,
 // so no grip is clear on it (the guard the conveyor's run has had since its one collision), while
-// every grip's location is still reported.
+// every grip's location is still reported. The clear-grip test on each instance's window of the
+// frame's mask decides as the test on the whole mask does.
 #include <QtTest>
 
 #include "camera/SceneRenderer.h"
 #include "cell/SampleCell.h"
+#include "grasp/ClearGripImage.h"
 #include "picking/PickPlanner.h"
 #include "scene/Scene.h"
 
@@ -56,6 +58,59 @@ class PickPlannerTest : public QObject {
                      ok.instances[0].grips[g].X_base_tool.translation())
                         .norm() < 1e-9);
         }
+    }
+
+    // Parts of three sample classes lying touching and close: each instance's window (cut from the
+    // frame's mask) gives every finger the counts, visibility and clear decision of the whole
+    // mask, and the clearance too wherever a part lies within the window's reach.
+    void windows_decideAsTheWholeMask() {
+        // (SampleCell::build's own LA grip is not clear on its teaching image: not taught here.)
+        const SampleCell cell = SampleCell::build({"COIN", "TE", "LIG"});
+        Scene scene;
+        scene.table_z = cell.table_z;
+        const double at[][3] = {{400, -30, 10}, {432, -28, 200}, {470, 20, 95},  {505, 25, -60},
+                                {440, 40, 33},  {380, 30, 150},  {520, -40, 270}};
+        const char* names[] = {"COIN", "TE", "LIG", "COIN", "TE", "LIG", "TE"};
+        for (int i = 0; i < 7; ++i) {
+            const auto shape = cell.taught(names[i]).shape;
+            const Eigen::Vector2d c = shape->centroid();
+            scene.addPart(shape, PlanarPose{at[i][0] - c.x(), at[i][1] - c.y(), at[i][2]});
+        }
+        const cv::Mat image = SceneRenderer(cell.camera, cell.render).render(scene);
+        PickSettings settings;
+        settings.X_flange_tool = cell.X_flange_tool;
+        std::vector<PartClassRecord> records;
+        for (const char* n : {"COIN", "TE", "LIG"}) records.push_back(record(cell.taught(n)));
+        const PickPlanner planner(cell.calib, records, settings);
+        const PickPlan plan = planner.plan(image);
+        QVERIFY(plan.instances.size() >= 5);
+        const ClearGripImage whole(plan.segmentation.mask, cv::Mat(), cell.calib.mmPerPixel(),
+                                   plan.segmentation.edge_share, plan.segmentation.normalized,
+                                   settings.tolerance);
+        int fingers = 0, covered = 0;
+        for (const InstancePlan& ip : plan.instances) {
+            const InstancePlan ref = planner.planInstance(ip.instance, whole);
+            QCOMPARE(ip.chosen, ref.chosen);
+            QCOMPARE(ip.grips.size(), ref.grips.size());
+            for (size_t g = 0; g < ip.grips.size(); ++g) {
+                QCOMPARE(ip.grips[g].clear, ref.grips[g].clear);
+                const auto& a = ip.grips[g].clearance.fingers;
+                const auto& b = ref.grips[g].clearance.fingers;
+                QCOMPARE(a.size(), b.size());
+                for (size_t f = 0; f < a.size(); ++f) {
+                    ++fingers;
+                    covered += a[f].foreground_pixels > 0 ? 1 : 0;
+                    QCOMPARE(a[f].pixels, b[f].pixels);
+                    QCOMPARE(a[f].foreground_pixels, b[f].foreground_pixels);
+                    QCOMPARE(a[f].visible, b[f].visible);
+                    if (b[f].clearance_mm < 5)  // well inside every window's 5 mm beyond reach
+                        QVERIFY(std::abs(a[f].clearance_mm - b[f].clearance_mm) < 1e-9);
+                }
+            }
+        }
+        qInfo("%zu instances, %d fingers compared, %d over a part", plan.instances.size(), fingers,
+              covered);
+        QVERIFY(covered > 0);  // the scene tests both outcomes
     }
 };
 
