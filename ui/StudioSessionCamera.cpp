@@ -295,9 +295,11 @@ bool StudioSession::saveViewCalibration(const QString& path, QString* error) {
 RegionOfInterest StudioSession::regionOfInterest() const {
     const std::optional<Calibration> c = viewCalibration();
     if (!c) return RegionOfInterest();
-    // The camera's region is stored in its source pixels and drawn on the calibrated image.
+    // The camera's region is stored in its source pixels and drawn on the calibrated image,
+    // whose calibration holds it mapped (a whole image stays whole here: the view's footprint
+    // is not the operator's region).
     if (showsRealImage() && camera_images_ && !c->roi.isWholeImage())
-        return camera_images_->toView(c->roi);
+        return camera_images_->calibration().roi;
     return c->roi;
 }
 

@@ -515,6 +515,31 @@ class StudioRealImageTest : public QObject {
         QVERIFY(nearest_mm < 1.0);  // the soft shadow's bias: up to 2 px = 0.5 mm (RealPhotoTest)
         QTest::keyClick(w_.get(), Qt::Key_Z, Qt::ControlModifier);  // the class trained, undone
         QVERIFY(!s_->hasClass("TILTED"));
+
+        // A region drawn on the view is stored in the camera image's pixels and drawn back
+        // where it was drawn; one reaching beyond what the camera saw is refused; undo clears it.
+        const RegionOfInterest drawn = RegionOfInterest::rectangle(40, 40, 300, 250);
+        QVERIFY(s_->setRegionOfInterest(drawn));
+        const RegionOfInterest stored = s_->cameraCalibration()->roi;
+        QCOMPARE(stored.polygon().size(), size_t(4));
+        for (size_t k = 0; k < 4; ++k) {
+            const Eigen::Vector2d source(stored.polygon()[k].x, stored.polygon()[k].y);
+            const Eigen::Vector2d back = rv.toView(source);
+            QVERIFY((back - Eigen::Vector2d(drawn.polygon()[k].x, drawn.polygon()[k].y)).norm() <
+                    1e-6);
+            QVERIFY(std::abs(s_->regionOfInterest().polygon()[k].x - drawn.polygon()[k].x) < 1e-6);
+        }
+        QVERIFY(
+            (rv.toView({stored.polygon()[0].x, stored.polygon()[0].y}) - Eigen::Vector2d(40, 40))
+                .norm() < 1e-6);
+        QVERIFY(std::abs(stored.polygon()[0].x - 40) > 0.5);  // not stored as drawn
+        QSignalSpy refused(s_.get(), &StudioSession::refused);
+        QVERIFY(!s_->setRegionOfInterest(RegionOfInterest::rectangle(
+            0, 0, rv.calibration.image_width, rv.calibration.image_height)));
+        QCOMPARE(refused.count(), 1);
+        QTest::keyClick(w_.get(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(s_->regionOfInterest().isWholeImage());
+        QVERIFY(s_->cameraCalibration()->roi.isWholeImage());
     }
 
     // "Simulated cell" returns to the simulated camera, its own calibration and teaching.
