@@ -279,7 +279,7 @@ class VisionService : public server::RequestHandler {
     PlannerOptions options_;
     std::string calib_path_;
     RegionOfInterest roi_;
-    CalibratedImages calibrated_;  // the lens's remap tables made once
+    CalibratedImages calibrated_;  // the remap tables (lens, rectification) made once
     std::optional<SourceOption> source_option_;
     std::unique_ptr<ImageSource> source_;
     std::unique_ptr<PickPlanner> planner_;

@@ -1,12 +1,10 @@
 // Tests of core/vision on scenes drawn by hand and rendered by SceneRenderer.
 #include <QtTest/QtTest>
-
 #include <cmath>
 #include <map>
-#include <random>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "VisionScenes.h"
 #include "scene/ShapeBuilder.h"
@@ -23,8 +21,7 @@ using namespace visguide::vistest;
 
 namespace {
 
-RenderSettings lit(double gain = 1.0, double gradient = 0.3, bool dark_parts = true)
-{
+RenderSettings lit(double gain = 1.0, double gradient = 0.3, bool dark_parts = true) {
     RenderSettings s = dark_parts ? RenderSettings::darkOnBright() : RenderSettings::brightOnDark();
     s.gain = gain;
     s.gradient = gradient;
@@ -34,8 +31,7 @@ RenderSettings lit(double gain = 1.0, double gradient = 0.3, bool dark_parts = t
     return s;
 }
 
-double wrapDiff(double a, double b, double modulus)
-{
+double wrapDiff(double a, double b, double modulus) {
     double d = std::fmod(a - b, modulus);
     if (d > modulus / 2) d -= modulus;
     if (d < -modulus / 2) d += modulus;
@@ -53,8 +49,7 @@ struct Trained {
 
 // The sample cell's camera and light (samples/cell/cell.json).
 CameraModel cellCamera() { return CameraModel::downLooking(450, 0, 0, 800, 0.25, 0, 1280, 1024); }
-RenderSettings cellLight()
-{
+RenderSettings cellLight() {
     RenderSettings s = RenderSettings::darkOnBright();
     s.gradient = 0.1;
     s.gradient_deg = 30;
@@ -65,23 +60,23 @@ RenderSettings cellLight()
 }
 
 // rig: "test" (sceneCamera, 0.2 mm/px at 600 mm, lit()) or "cell" (cellCamera, cellLight()).
-Trained& trained(const std::string& rig = "test")
-{
+Trained& trained(const std::string& rig = "test") {
     static std::map<std::string, Trained> cache;
     auto it = cache.find(rig);
-    if (it != cache.end())
-        return it->second;
+    if (it != cache.end()) return it->second;
     Trained out;
     const bool cell = rig == "cell";
     out.cam = cell ? cellCamera() : sceneCamera();
     SceneMaker maker(out.cam);
     for (const auto& name : samplePartNames()) {
         const Scene training = maker.single(name, 23);
-        const RenderResult rr = SceneRenderer(out.cam, cell ? cellLight() : lit()).renderWithTruth(training);
+        const RenderResult rr =
+            SceneRenderer(out.cam, cell ? cellLight() : lit()).renderWithTruth(training);
         ShapeModel m = ShapeModel::train(name, rr.image);
         out.finder.addModel(m);
-        out.model_on_part[name] = modelInPart(out.cam, training, training.parts[0], m.trainedOrigin().x,
-                                              m.trainedOrigin().y, m.trainedAngleDeg());
+        out.model_on_part[name] =
+            modelInPart(out.cam, training, training.parts[0], m.trainedOrigin().x,
+                        m.trainedOrigin().y, m.trainedAngleDeg());
         out.models.emplace(name, m);
     }
     return cache.emplace(rig, std::move(out)).first->second;
@@ -95,8 +90,7 @@ struct Score {
 };
 
 void evaluate(const Scene& scene, const RenderResult& rr, const std::vector<PlacedTruth>& placed,
-              const FindResult& fr, Score& sc)
-{
+              const FindResult& fr, Score& sc) {
     Trained& T = trained();
     std::vector<bool> used(fr.instances.size(), false);
     for (const auto& p : placed) {
@@ -104,19 +98,24 @@ void evaluate(const Scene& scene, const RenderResult& rr, const std::vector<Plac
         for (const auto& pt : rr.parts)
             if (pt.id == p.id) t = &pt;
         if (!t || !t->in_view || !p.is_class) continue;
-        const Frame2 E = modelFrameInImage(T.cam, scene, *scene.find(p.id), T.model_on_part.at(p.name), p.size);
+        const Frame2 E =
+            modelFrameInImage(T.cam, scene, *scene.find(p.id), T.model_on_part.at(p.name), p.size);
         ++sc.truths;
         int best = -1;
         double bestD = 1e9;
         for (size_t i = 0; i < fr.instances.size(); ++i) {
             const auto& in = fr.instances[i];
             const double d = std::hypot(in.u - E.u, in.v - E.v);
-            if (!used[i] && in.model == p.name && d < bestD) { bestD = d; best = static_cast<int>(i); }
+            if (!used[i] && in.model == p.name && d < bestD) {
+                bestD = d;
+                best = static_cast<int>(i);
+            }
         }
         if (best < 0 || bestD > 10) {
-            sc.misses.push_back(p.name + " at (" + std::to_string(E.u) + ", " + std::to_string(E.v) + ")" +
-                                (p.covered ? " (covered)" : "") + (p.partly_out ? " (partly out)" : "") +
-                                (scene.find(p.id)->base_height_mm > 0 ? " (lying on another)" : ""));
+            sc.misses.push_back(
+                p.name + " at (" + std::to_string(E.u) + ", " + std::to_string(E.v) + ")" +
+                (p.covered ? " (covered)" : "") + (p.partly_out ? " (partly out)" : "") +
+                (scene.find(p.id)->base_height_mm > 0 ? " (lying on another)" : ""));
             continue;
         }
         used[static_cast<size_t>(best)] = true;
@@ -137,7 +136,8 @@ void evaluate(const Scene& scene, const RenderResult& rr, const std::vector<Plac
         qWarning("wrong: %s at (%.1f, %.1f) score %.2f", in.model.c_str(), in.u, in.v, in.score);
         for (const auto& p : placed)
             for (const auto& pt : rr.parts)
-                if (pt.id == p.id && !p.is_class && std::hypot(pt.uv_C.x() - in.u, pt.uv_C.y() - in.v) < 60)
+                if (pt.id == p.id && !p.is_class &&
+                    std::hypot(pt.uv_C.x() - in.u, pt.uv_C.y() - in.v) < 60)
                     ++sc.distractor_reports;
     }
 }
@@ -146,7 +146,7 @@ void evaluate(const Scene& scene, const RenderResult& rr, const std::vector<Plac
 
 class VisionTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel_data();
     void segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel();
     void blob_rectangleWithHole_matchesHandComputedMoments();
@@ -169,8 +169,7 @@ private slots:
     void badInput_clearErrors();
 };
 
-void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel_data()
-{
+void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel_data() {
     QTest::addColumn<double>("gain");
     QTest::addColumn<double>("gradient");
     QTest::addColumn<bool>("dark");
@@ -180,8 +179,7 @@ void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel_dat
     QTest::newRow("bright parts, gain 1.2, -30% radial") << 1.2 << 0.3 << false;
 }
 
-void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel()
-{
+void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel() {
     QFETCH(double, gain);
     QFETCH(double, gradient);
     QFETCH(bool, dark);
@@ -196,9 +194,9 @@ void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel()
     RenderSettings rs = lit(gain, gradient, dark);
     // A belt of 150 keeps gain 1.5 with +30% light below saturation: where the sensor clips,
     // no threshold can tell a half-covered pixel from the belt.
-    if (dark)
-        rs.belt_grey = 150;
-    if (QString(QTest::currentDataTag()).contains("radial")) rs.gradient_shape = RenderSettings::Gradient::Radial;
+    if (dark) rs.belt_grey = 150;
+    if (QString(QTest::currentDataTag()).contains("radial"))
+        rs.gradient_shape = RenderSettings::Gradient::Radial;
     const RenderResult rr = SceneRenderer(cam, rs).renderWithTruth(scene);
     const Segmentation seg = Segmenter().segment(rr.image);
     QCOMPARE(seg.polarity, dark ? -1 : 1);
@@ -209,15 +207,17 @@ void VisionTest::segmentation_lightingAndPolarity_maskHoldsEveryCoveredPixel()
     const int leaks = cv::countNonZero(halfCovered & ~seg.mask);
     const int belt = cv::countNonZero(clearBelt);
     const int falseFg = cv::countNonZero(clearBelt & seg.mask);
-    QVERIFY2(leaks == 0, qPrintable(QString("%1 of %2 half-covered pixels read as belt").arg(leaks).arg(covered)));
-    QVERIFY2(falseFg < belt / 10000, qPrintable(QString("%1 belt pixels read as part").arg(falseFg)));
+    QVERIFY2(
+        leaks == 0,
+        qPrintable(QString("%1 of %2 half-covered pixels read as belt").arg(leaks).arg(covered)));
+    QVERIFY2(falseFg < belt / 10000,
+             qPrintable(QString("%1 belt pixels read as part").arg(falseFg)));
     // The flattened image is ~0 on the belt whatever the gradient.
     const cv::Scalar beltMean = cv::mean(seg.normalized, clearBelt);
     QVERIFY(std::abs(beltMean[0]) < 0.02);
 }
 
-void VisionTest::blob_rectangleWithHole_matchesHandComputedMoments()
-{
+void VisionTest::blob_rectangleWithHole_matchesHandComputedMoments() {
     // A 24 x 8 mm plate with a 4 x 2 mm hole 8 mm right of its centre, at 0.2 mm/px: 120 x 40 px
     // minus 20 x 10 px, area 4600 px^2, C 200 * 40 / 4600 px from the plate centre away from the
     // hole, MIA along the plate, 1 hole, perimeter 320 px.
@@ -241,13 +241,18 @@ void VisionTest::blob_rectangleWithHole_matchesHandComputedMoments()
         // The top face is 3.5 mm nearer the camera than the table: magnified by k.
         const double k = 0.2 / cam.mmPerPixelAt(shape->thickness_mm);
         const double a = t.x_axis_deg * M_PI / 180, off = -200.0 * 40 / 4600 * k;
-        const double cx = t.uv_origin.x() + off * std::cos(a), cy = t.uv_origin.y() + off * std::sin(a);
-        QVERIFY2(std::abs(b.area - 4600 * k * k) < 4600 * 0.003, qPrintable(QString::number(b.area)));
-        QVERIFY2(std::hypot(b.uv_C.x - cx, b.uv_C.y - cy) < 0.02,
-                 qPrintable(QString("C (%1, %2) vs (%3, %4)").arg(b.uv_C.x).arg(b.uv_C.y).arg(cx).arg(cy)));
+        const double cx = t.uv_origin.x() + off * std::cos(a),
+                     cy = t.uv_origin.y() + off * std::sin(a);
+        QVERIFY2(std::abs(b.area - 4600 * k * k) < 4600 * 0.003,
+                 qPrintable(QString::number(b.area)));
+        QVERIFY2(
+            std::hypot(b.uv_C.x - cx, b.uv_C.y - cy) < 0.02,
+            qPrintable(
+                QString("C (%1, %2) vs (%3, %4)").arg(b.uv_C.x).arg(b.uv_C.y).arg(cx).arg(cy)));
         double dm = std::fmod(b.mia_deg - t.x_axis_deg + 720, 180.0);
         if (dm > 90) dm -= 180;
-        QVERIFY2(std::abs(dm) < 0.05, qPrintable(QString("MIA %1 vs %2").arg(b.mia_deg).arg(t.x_axis_deg)));
+        QVERIFY2(std::abs(dm) < 0.05,
+                 qPrintable(QString("MIA %1 vs %2").arg(b.mia_deg).arg(t.x_axis_deg)));
         QCOMPARE(b.holes, 1);
         if (deg == 0.0)
             QVERIFY(std::abs(b.bbox.width - 120) <= 2 && std::abs(b.bbox.height - 40) <= 2);
@@ -255,8 +260,7 @@ void VisionTest::blob_rectangleWithHole_matchesHandComputedMoments()
     }
 }
 
-void VisionTest::blob_locateBlob_hasNullOrientation()
-{
+void VisionTest::blob_locateBlob_hasNullOrientation() {
     Blob b;
     b.uv_C = {12.5, 40.25};
     b.mia_deg = 33;
@@ -267,29 +271,37 @@ void VisionTest::blob_locateBlob_hasNullOrientation()
     QCOMPARE(t.yaw, 0.0);
 }
 
-void VisionTest::model_asymmetricPart_sameFrameAtAnyTrainingRotation()
-{
+void VisionTest::model_asymmetricPart_sameFrameAtAnyTrainingRotation() {
     const CameraModel cam = sceneCamera();
     SceneMaker maker(cam);
     for (const std::string name : {"TE", "LA", "COIN"}) {
         Frame2 first;
         for (double deg : {0.0, 73.0, 151.0, 200.5, 311.0}) {
-            const RenderResult rr = SceneRenderer(cam, lit()).renderWithTruth(maker.single(name, deg, 13.3, -7.6));
+            const RenderResult rr =
+                SceneRenderer(cam, lit()).renderWithTruth(maker.single(name, deg, 13.3, -7.6));
             const ShapeModel m = ShapeModel::train(name, rr.image);
-            const Frame2 X = imageFrame(rr.parts[0]).inverse() * Frame2{m.trainedOrigin().x, m.trainedOrigin().y, m.trainedAngleDeg()};
+            const Frame2 X = imageFrame(rr.parts[0]).inverse() *
+                             Frame2{m.trainedOrigin().x, m.trainedOrigin().y, m.trainedAngleDeg()};
             if (deg == 0.0) {
                 first = X;
                 continue;
             }
-            QVERIFY2(std::hypot(X.u - first.u, X.v - first.v) < 0.05 && std::abs(wrapDiff(X.deg, first.deg, 360)) < 0.05,
+            QVERIFY2(std::hypot(X.u - first.u, X.v - first.v) < 0.05 &&
+                         std::abs(wrapDiff(X.deg, first.deg, 360)) < 0.05,
                      qPrintable(QString("%1 trained at %2 deg: frame (%3, %4, %5) vs (%6, %7, %8)")
-                                    .arg(name.c_str()).arg(deg).arg(X.u).arg(X.v).arg(X.deg).arg(first.u).arg(first.v).arg(first.deg)));
+                                    .arg(name.c_str())
+                                    .arg(deg)
+                                    .arg(X.u)
+                                    .arg(X.v)
+                                    .arg(X.deg)
+                                    .arg(first.u)
+                                    .arg(first.v)
+                                    .arg(first.deg)));
         }
     }
 }
 
-void VisionTest::model_symmetry_detected_data()
-{
+void VisionTest::model_symmetry_detected_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<int>("order");
     QTest::newRow("LIG strip: 2-fold") << "LIG" << 2;
@@ -300,24 +312,24 @@ void VisionTest::model_symmetry_detected_data()
     QTest::newRow("NUT: 6-fold") << "NUT" << 6;
 }
 
-void VisionTest::model_symmetry_detected()
-{
+void VisionTest::model_symmetry_detected() {
     QFETCH(QString, name);
     QFETCH(int, order);
     const CameraModel cam = sceneCamera();
-    const RenderResult rr = SceneRenderer(cam, lit()).renderWithTruth(SceneMaker(cam).single(name.toStdString(), 31));
+    const RenderResult rr =
+        SceneRenderer(cam, lit()).renderWithTruth(SceneMaker(cam).single(name.toStdString(), 31));
     const ShapeModel m = ShapeModel::train(name.toStdString(), rr.image);
     QCOMPARE(m.symmetryOrder(), order);
 }
 
-void VisionTest::model_json_roundTripFindsTheSame()
-{
+void VisionTest::model_json_roundTripFindsTheSame() {
     Trained& T = trained();
     const ShapeModel& m = T.models.at("TE");
     const ShapeModel back = ShapeModel::fromJson(m.toJson());
     QCOMPARE(back.toJson(), m.toJson());
     const CameraModel cam = sceneCamera();
-    const cv::Mat img = SceneRenderer(cam, lit(0.8)).render(SceneMaker(cam).single("TE", 111, 40, 20));
+    const cv::Mat img =
+        SceneRenderer(cam, lit(0.8)).render(SceneMaker(cam).single("TE", 111, 40, 20));
     ObjectFinder a, b;
     a.addModel(m);
     b.addModel(back);
@@ -331,8 +343,7 @@ void VisionTest::model_json_roundTripFindsTheSame()
 // The issue's targets at reduced size. The scenes are drawn as VisionBench draws them (5-15
 // parts, a quarter touching, gain 0.5-1.5, +/-30 % gradient in any direction, noise), from seeds
 // VisionBench does not use (its scenes start at 0 and 1000), so that nothing here was tuned on.
-static Score runScenes(int first_seed, int scenes, bool harder)
-{
+static Score runScenes(int first_seed, int scenes, bool harder) {
     Trained& T = trained();
     SceneMaker maker(T.cam);
     Score sc;
@@ -361,8 +372,7 @@ static Score runScenes(int first_seed, int scenes, bool harder)
     return sc;
 }
 
-void VisionTest::edge_saturatedBrightSide_foundAtTheMidLevel()
-{
+void VisionTest::edge_saturatedBrightSide_foundAtTheMidLevel() {
     // A dark plate's straight edge under a 3 px motion blur across it. At gain 0.8 nothing
     // clips; at gain 1.5 the belt (300 grey) saturates at 255 inside the blurred transition,
     // which cuts the bright half of the slope peak and moves its centroid into the part. Given
@@ -402,49 +412,58 @@ void VisionTest::edge_saturatedBrightSide_foundAtTheMidLevel()
     const float ratio = 200.0f / 60.0f;
     const double unclipped = meanOffset(0.8, ratio), unclippedPlain = meanOffset(0.8, 0);
     const double clipped = meanOffset(1.5, ratio), clippedPlain = meanOffset(1.5, 0);
-    qInfo("edge offset: unclipped %.3f px (plain centroid %.3f), clipped %.3f px (plain centroid %.3f)",
-          unclipped, unclippedPlain, clipped, clippedPlain);
-    QVERIFY(std::abs(unclipped - unclippedPlain) < 1e-9);  // nothing clipped: the centroid as before
-    QVERIFY2(std::abs(clippedPlain - unclipped) > 0.15, "the plain centroid should show the bias this guards");
-    QVERIFY2(std::abs(clipped - unclipped) < 0.05, qPrintable(QString("clipped edge %1 px off").arg(clipped - unclipped)));
+    qInfo(
+        "edge offset: unclipped %.3f px (plain centroid %.3f), clipped %.3f px (plain centroid "
+        "%.3f)",
+        unclipped, unclippedPlain, clipped, clippedPlain);
+    QVERIFY(std::abs(unclipped - unclippedPlain) <
+            1e-9);  // nothing clipped: the centroid as before
+    QVERIFY2(std::abs(clippedPlain - unclipped) > 0.15,
+             "the plain centroid should show the bias this guards");
+    QVERIFY2(std::abs(clipped - unclipped) < 0.05,
+             qPrintable(QString("clipped edge %1 px off").arg(clipped - unclipped)));
 }
 
-void VisionTest::find_touchingScenes_targetsMet()
-{
+void VisionTest::find_touchingScenes_targetsMet() {
     // Recall and precision >= 99.5 %: with ~100 parts, no miss and no false instance.
     const Score sc = runScenes(3000, 11, false);
-    const double recall = double(sc.hits) / sc.truths, precision = double(sc.detections - sc.wrong) / sc.detections;
+    const double recall = double(sc.hits) / sc.truths,
+                 precision = double(sc.detections - sc.wrong) / sc.detections;
     const double rmsPos = std::sqrt(sc.se_pos / sc.n), rmsAng = std::sqrt(sc.se_ang / sc.n);
-    qInfo("touching: recall %.4f precision %.4f pos RMS %.4f px angle RMS %.4f deg (%d truths)", recall, precision,
-          rmsPos, rmsAng, sc.truths);
+    qInfo("touching: recall %.4f precision %.4f pos RMS %.4f px angle RMS %.4f deg (%d truths)",
+          recall, precision, rmsPos, rmsAng, sc.truths);
     QVERIFY2(sc.truths >= 90, qPrintable(QString("only %1 parts").arg(sc.truths)));
-    QVERIFY2(recall >= 0.995, qPrintable(QString("recall %1, missed %2").arg(recall).arg(sc.misses.size())));
+    QVERIFY2(recall >= 0.995,
+             qPrintable(QString("recall %1, missed %2").arg(recall).arg(sc.misses.size())));
     QVERIFY2(precision >= 0.995, qPrintable(QString("precision %1").arg(precision)));
     QVERIFY2(rmsPos <= 0.05, qPrintable(QString("position RMS %1 px").arg(rmsPos)));
     QVERIFY2(rmsAng <= 0.03, qPrintable(QString("angle RMS %1 deg").arg(rmsAng)));
 }
 
-void VisionTest::find_harderScenes_targetsMet()
-{
+void VisionTest::find_harderScenes_targetsMet() {
     // Distractors, motion blur 3 px, highlights, sizes +/-5 %, a covered part per scene: recall
     // >= 99 % (on 100+ parts: one miss at most) with no distractor reported, and the same pose
     // accuracy (covered parts are counted for recall, not for pose). The misses seen are parts
     // lying on another: the renderer draws no edge where a part lies over a part (same grey),
     // so such a part shows only part of its outline, like a covered one.
     const Score sc = runScenes(4000, 11, true);
-    const double recall = double(sc.hits) / sc.truths, precision = double(sc.detections - sc.wrong) / sc.detections;
+    const double recall = double(sc.hits) / sc.truths,
+                 precision = double(sc.detections - sc.wrong) / sc.detections;
     const double rmsPos = std::sqrt(sc.se_pos / sc.n), rmsAng = std::sqrt(sc.se_ang / sc.n);
-    qInfo("harder: recall %.4f precision %.4f pos RMS %.4f px angle RMS %.4f deg (%d truths, %d distractors reported)",
-          recall, precision, rmsPos, rmsAng, sc.truths, sc.distractor_reports);
-    QVERIFY2(sc.truths >= 100, qPrintable(QString("only %1 parts: 99 % is not resolved").arg(sc.truths)));
-    QVERIFY2(recall >= 0.99, qPrintable(QString("recall %1, missed %2").arg(recall).arg(sc.misses.size())));
+    qInfo(
+        "harder: recall %.4f precision %.4f pos RMS %.4f px angle RMS %.4f deg (%d truths, %d "
+        "distractors reported)",
+        recall, precision, rmsPos, rmsAng, sc.truths, sc.distractor_reports);
+    QVERIFY2(sc.truths >= 100,
+             qPrintable(QString("only %1 parts: 99 % is not resolved").arg(sc.truths)));
+    QVERIFY2(recall >= 0.99,
+             qPrintable(QString("recall %1, missed %2").arg(recall).arg(sc.misses.size())));
     QCOMPARE(sc.distractor_reports, 0);
     QVERIFY2(rmsPos <= 0.05, qPrintable(QString("position RMS %1 px").arg(rmsPos)));
     QVERIFY2(rmsAng <= 0.03, qPrintable(QString("angle RMS %1 deg").arg(rmsAng)));
 }
 
-void VisionTest::find_distractorsAndTexture_giveNoInstance()
-{
+void VisionTest::find_distractorsAndTexture_giveNoInstance() {
     Trained& T = trained();
     const CameraModel cam = sceneCamera();
     SceneMaker maker(cam);
@@ -466,8 +485,7 @@ void VisionTest::find_distractorsAndTexture_giveNoInstance()
     QCOMPARE(static_cast<int>(empty.instances.size()), 0);
 }
 
-void VisionTest::find_coveredAndPartlyOutOfView_found()
-{
+void VisionTest::find_coveredAndPartlyOutOfView_found() {
     Trained& T = trained();
     const CameraModel cam = sceneCamera();
     SceneMaker maker(cam);
@@ -488,11 +506,11 @@ void VisionTest::find_coveredAndPartlyOutOfView_found()
     }
     QVERIFY(special >= 6);
     for (const auto& m : sc.misses) qWarning("missed %s", m.c_str());
-    QVERIFY2(sc.hits >= sc.truths - 1, qPrintable(QString("found %1 of %2").arg(sc.hits).arg(sc.truths)));
+    QVERIFY2(sc.hits >= sc.truths - 1,
+             qPrintable(QString("found %1 of %2").arg(sc.hits).arg(sc.truths)));
 }
 
-void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot_data()
-{
+void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot_data() {
     QTest::addColumn<QString>("part");
     QTest::addColumn<double>("spot_x_mm");  // the spot's centre, along x of the part frame
     // Of the part's area, what the spot saturates at unit gain (VisionBench's glare set: up to a
@@ -509,8 +527,7 @@ void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot_data()
     QTest::newRow("LA, spot on its long edge (10%)") << "LA" << 30.0 << 0.1;
 }
 
-void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot()
-{
+void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot() {
     // An exposure that clips the whole belt (200 x 1.45), and a specular highlight saturating an
     // end of a part: its core runs into the clipped belt, so the mask shows the part one end
     // short, as a strip one hole shorter (LIG4) beside it shows it. The highlight's light fades
@@ -528,7 +545,8 @@ void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot()
     rs.seed = 29;
     RenderSettings::Highlight h;
     const Eigen::Vector2d spot = scene.parts[0].pointInBase({spot_x_mm, 0});
-    const Eigen::Vector2d uv = T.cam.project({spot.x(), spot.y(), imagedFaceZ(scene, scene.parts[0])});
+    const Eigen::Vector2d uv =
+        T.cam.project({spot.x(), spot.y(), imagedFaceZ(scene, scene.parts[0])});
     h.u = uv.x();
     h.v = uv.y();
     // 60 + 400 exp(-r^2 / 2 sigma^2) >= 255 within r^2 <= 1.44 sigma^2: a core of 4.5 sigma^2.
@@ -539,26 +557,36 @@ void VisionTest::find_glareOpenToAClippedBelt_partFoundShorterStripNot()
     const cv::Mat image = SceneRenderer(T.cam, rs).render(scene);
     QVERIFY2(cv::countNonZero(image >= 250) > image.rows * image.cols / 2, "the belt is clipped");
     const FindResult fr = T.finder.find(image);
-    const Frame2 E = modelFrameInImage(T.cam, scene, scene.parts[0], T.model_on_part.at(part.toStdString()), 1.0);
+    const Frame2 E = modelFrameInImage(T.cam, scene, scene.parts[0],
+                                       T.model_on_part.at(part.toStdString()), 1.0);
     const Eigen::Vector2d lig4 = scene.parts[1].pointInBase({0, 0});
-    const Eigen::Vector2d lig4uv = T.cam.project({lig4.x(), lig4.y(), imagedFaceZ(scene, scene.parts[1])});
+    const Eigen::Vector2d lig4uv =
+        T.cam.project({lig4.x(), lig4.y(), imagedFaceZ(scene, scene.parts[1])});
     QString found;
     int onPart = 0, onLig4 = 0;
     for (const auto& in : fr.instances) {
-        found += QString(" %1 (%2, %3) %4;").arg(in.model.c_str()).arg(in.u, 0, 'f', 1).arg(in.v, 0, 'f', 1).arg(in.score, 0, 'f', 2);
+        found += QString(" %1 (%2, %3) %4;")
+                     .arg(in.model.c_str())
+                     .arg(in.u, 0, 'f', 1)
+                     .arg(in.v, 0, 'f', 1)
+                     .arg(in.score, 0, 'f', 2);
         if (in.model == part.toStdString() && std::hypot(in.u - E.u, in.v - E.v) < 1 &&
             std::abs(wrapDiff(in.angle_deg, E.deg, T.models.at(in.model).angleModulusDeg())) < 0.5)
             ++onPart;
         else if (std::hypot(in.u - lig4uv.x(), in.v - lig4uv.y()) < 100)
             ++onLig4;
     }
-    QVERIFY2(onPart == 1, qPrintable(QString("the %1 with the glare, at (%2, %3), not found; found:").arg(part).arg(E.u, 0, 'f', 1).arg(E.v, 0, 'f', 1) + found));
+    QVERIFY2(onPart == 1,
+             qPrintable(QString("the %1 with the glare, at (%2, %3), not found; found:")
+                            .arg(part)
+                            .arg(E.u, 0, 'f', 1)
+                            .arg(E.v, 0, 'f', 1) +
+                        found));
     QVERIFY2(onLig4 == 0, qPrintable("the LIG4 reported; found:" + found));
     QCOMPARE(static_cast<int>(fr.instances.size()), 1);
 }
 
-void VisionTest::truth_modelFrameOfRaisedOrResizedPart_isWhereTheRendererDrawsIt()
-{
+void VisionTest::truth_modelFrameOfRaisedOrResizedPart_isWhereTheRendererDrawsIt() {
     // The model frame's origin is the part's imaged centroid C (ShapeModel), so wherever the
     // part lies, at whatever height and size, modelFrameInImage must give the renderer's own
     // centroid of the projected face, and its axis the projected face's MIA (mod 180). The
@@ -570,16 +598,25 @@ void VisionTest::truth_modelFrameOfRaisedOrResizedPart_isWhereTheRendererDrawsIt
             for (const double size : {0.95, 1.0, 1.05}) {
                 Scene scene;
                 const Eigen::Vector3d xy = T.cam.backProject({401.3, 587.9}, 0);
-                scene.addPart(scaledShape(samplePart(name), size), {xy.x(), xy.y(), 131.0}, base_mm);
+                scene.addPart(scaledShape(samplePart(name), size), {xy.x(), xy.y(), 131.0},
+                              base_mm);
                 const PartTruth t = SceneRenderer(T.cam, lit()).truth(scene).front();
-                const Frame2 E = modelFrameInImage(T.cam, scene, scene.parts[0], T.model_on_part.at(name), size);
+                const Frame2 E =
+                    modelFrameInImage(T.cam, scene, scene.parts[0], T.model_on_part.at(name), size);
                 const double dC = std::hypot(E.u - t.uv_C.x(), E.v - t.uv_C.y());
                 // The trained origin is the segmentation's C of a rendered, noisy image: a few
                 // thousandths of a pixel off the polygon's.
-                QVERIFY2(dC < 0.02, qPrintable(QString("%1 on %2 mm, size %3: model origin %4 px from C")
-                                                   .arg(name.c_str()).arg(base_mm).arg(size).arg(dC)));
+                QVERIFY2(dC < 0.02,
+                         qPrintable(QString("%1 on %2 mm, size %3: model origin %4 px from C")
+                                        .arg(name.c_str())
+                                        .arg(base_mm)
+                                        .arg(size)
+                                        .arg(dC)));
                 QVERIFY2(std::abs(wrapDiff(E.deg, t.mia_deg, 180)) < 0.05,
-                         qPrintable(QString("%1: axis %2 vs MIA %3").arg(name.c_str()).arg(E.deg).arg(t.mia_deg)));
+                         qPrintable(QString("%1: axis %2 vs MIA %3")
+                                        .arg(name.c_str())
+                                        .arg(E.deg)
+                                        .arg(t.mia_deg)));
             }
     }
 }
@@ -588,8 +625,7 @@ void VisionTest::truth_modelFrameOfRaisedOrResizedPart_isWhereTheRendererDrawsIt
 // COIN's inner corner, its two straight edges along the COIN's two arms with `gap` mm between
 // (PartLibrary: the COIN's arms run along +x and +y of its frame, its inner corner at (w/2, w/2);
 // the LA's frame is its square corner, its edges along +x and +y).
-static Scene notchScene(const CameraModel& cam, double deg, double gap)
-{
+static Scene notchScene(const CameraModel& cam, double deg, double gap) {
     Scene scene;
     const Eigen::Vector3d xy = cam.backProject({560.0, 540.0}, 0);
     scene.addPart(samplePart("COIN"), {xy.x(), xy.y(), deg});
@@ -599,8 +635,7 @@ static Scene notchScene(const CameraModel& cam, double deg, double gap)
     return scene;
 }
 
-void VisionTest::arbiter_teAcrossCoinAndLaInItsNotch_isSuppressed_regression3()
-{
+void VisionTest::arbiter_teAcrossCoinAndLaInItsNotch_isSuppressed_regression3() {
     // On the sample cell's rig, the notch scene at 110 deg gave a TE lying across the COIN and
     // the LA, its five holes on theirs, at (513.99, 502.35) px, 160.17 deg, scale 1.01, refined
     // score 0.711: all its material is on parts and its holes are open, so verify() passes it.
@@ -614,9 +649,10 @@ void VisionTest::arbiter_teAcrossCoinAndLaInItsNotch_isSuppressed_regression3()
     cv::Mat half;
     cv::resize(image, half, cv::Size(image.cols / 2, image.rows / 2), 0, 0, cv::INTER_AREA);
     const CandidateArbiter arbiter(Segmenter().segment(half).mask, 0.03, 0.6);
-    const ModelFootprint coinFp(T.models.at("COIN")), laFp(T.models.at("LA")), teFp(T.models.at("TE"));
-    auto candidate = [&](const std::string& name, const ModelFootprint& fp, double u, double v, double deg, double s,
-                         double score) {
+    const ModelFootprint coinFp(T.models.at("COIN")), laFp(T.models.at("LA")),
+        teFp(T.models.at("TE"));
+    auto candidate = [&](const std::string& name, const ModelFootprint& fp, double u, double v,
+                         double deg, double s, double score) {
         Candidate c;
         c.model = &T.models.at(name);
         c.footprint = &fp;
@@ -626,11 +662,13 @@ void VisionTest::arbiter_teAcrossCoinAndLaInItsNotch_isSuppressed_regression3()
     std::vector<Candidate> cands;
     for (size_t i = 0; i < 2; ++i) {
         const std::string name = i == 0 ? "COIN" : "LA";
-        const Frame2 E = modelFrameInImage(T.cam, scene, scene.parts[i], T.model_on_part.at(name), 1.0);
+        const Frame2 E =
+            modelFrameInImage(T.cam, scene, scene.parts[i], T.model_on_part.at(name), 1.0);
         cands.push_back(candidate(name, i == 0 ? coinFp : laFp, E.u, E.v, E.deg, 1.0, 1.0));
     }
     const Candidate te = candidate("TE", teFp, 513.99, 502.35, 160.17, 1.01, 0.711);
-    QVERIFY2(arbiter.verify(te), "the TE across both parts passes the mask test (this is why it needs more)");
+    QVERIFY2(arbiter.verify(te),
+             "the TE across both parts passes the mask test (this is why it needs more)");
     cands.push_back(te);
     const std::vector<Candidate> kept = arbiter.suppress(cands);
     QStringList names;
@@ -638,8 +676,7 @@ void VisionTest::arbiter_teAcrossCoinAndLaInItsNotch_isSuppressed_regression3()
     QCOMPARE(names.join(","), QString("COIN,LA"));
 }
 
-void VisionTest::find_laInCoinNotch_bothFound_regression3_data()
-{
+void VisionTest::find_laInCoinNotch_bothFound_regression3_data() {
     QTest::addColumn<QString>("rig");
     QTest::addColumn<double>("deg");
     QTest::addColumn<double>("gap");
@@ -654,8 +691,7 @@ void VisionTest::find_laInCoinNotch_bothFound_regression3_data()
     QTest::newRow("cell rig, 140 deg, 0.1 mm") << "cell" << 140.0 << 0.1;
 }
 
-void VisionTest::find_laInCoinNotch_bothFound_regression3()
-{
+void VisionTest::find_laInCoinNotch_bothFound_regression3() {
     // Issue 3: an LA tucked into a COIN's L-shaped notch, its square corner in the COIN's inner
     // corner, its two straight edges along the COIN's two arms with ~0.1 mm gaps (PartLibrary:
     // the COIN's arms run along +x and +y of its frame, the inner corner at (w/2, w/2); the LA's
@@ -673,7 +709,11 @@ void VisionTest::find_laInCoinNotch_bothFound_regression3()
     const FindResult fr = T.finder.find(rr.image);
     QString found;
     for (const auto& in : fr.instances)
-        found += QString(" %1 (%2, %3) score %4;").arg(in.model.c_str()).arg(in.u, 0, 'f', 2).arg(in.v, 0, 'f', 2).arg(in.score, 0, 'f', 3);
+        found += QString(" %1 (%2, %3) score %4;")
+                     .arg(in.model.c_str())
+                     .arg(in.u, 0, 'f', 2)
+                     .arg(in.v, 0, 'f', 2)
+                     .arg(in.score, 0, 'f', 3);
     // Still open: in these rows ObjectFinder's coarse search (non-maximum suppression and
     // tracking, not the arbiter) loses the part(s): their top-level candidates already start
     // ~15 px and ~15 deg off and tracking drops them. At 110 deg it loses both, and then nothing
@@ -687,38 +727,43 @@ void VisionTest::find_laInCoinNotch_bothFound_regression3()
     const char* why = "lost by ObjectFinder's coarse search (issue 3, still open)";
     // Nothing but these two parts, each once.
     std::map<std::string, int> count;
-    for (const auto& in : fr.instances)
-        ++count[in.model];
-    if (coinLost && laLost)
-        QEXPECT_FAIL("", why, Continue);
-    QVERIFY2(static_cast<int>(fr.instances.size()) == count["COIN"] + count["LA"] && count["COIN"] <= 1 && count["LA"] <= 1,
+    for (const auto& in : fr.instances) ++count[in.model];
+    if (coinLost && laLost) QEXPECT_FAIL("", why, Continue);
+    QVERIFY2(static_cast<int>(fr.instances.size()) == count["COIN"] + count["LA"] &&
+                 count["COIN"] <= 1 && count["LA"] <= 1,
              qPrintable("found:" + found));
     for (size_t i = 0; i < 2; ++i) {
         const std::string name = i == 0 ? "COIN" : "LA";
-        const Frame2 E = modelFrameInImage(T.cam, scene, scene.parts[i], T.model_on_part.at(name), 1.0);
+        const Frame2 E =
+            modelFrameInImage(T.cam, scene, scene.parts[i], T.model_on_part.at(name), 1.0);
         double err = 1e9;
         for (const auto& in : fr.instances)
             if (in.model == name && std::abs(wrapDiff(in.angle_deg, E.deg, 360)) < 1)
                 err = std::min(err, std::hypot(in.u - E.u, in.v - E.v));
         if ((name == "LA" && laLost) || (name == "COIN" && coinLost))
             QEXPECT_FAIL("", why, Continue);
-        QVERIFY2(err < 1, qPrintable(QString("%1 at (%2, %3) not found; found:").arg(name.c_str()).arg(E.u, 0, 'f', 2).arg(E.v, 0, 'f', 2) + found));
+        QVERIFY2(err < 1, qPrintable(QString("%1 at (%2, %3) not found; found:")
+                                         .arg(name.c_str())
+                                         .arg(E.u, 0, 'f', 2)
+                                         .arg(E.v, 0, 'f', 2) +
+                                     found));
         // The 0.4-0.5 px gaps merge the two parts' edges into one shallow dip, whose slope peaks
         // lie inside each part: the LA, with two of its four sides on the gaps, is found up to
         // ~0.41 px off (the 90-degree row).
         if (err < 1)
-            QVERIFY2(err < 0.45, qPrintable(QString("%1 found %2 px off").arg(name.c_str()).arg(err)));
+            QVERIFY2(err < 0.45,
+                     qPrintable(QString("%1 found %2 px off").arg(name.c_str()).arg(err)));
     }
 }
 
-void VisionTest::badInput_clearErrors()
-{
+void VisionTest::badInput_clearErrors() {
     Trained& T = trained();
     QVERIFY_EXCEPTION_THROWN(T.finder.find(cv::Mat()), std::invalid_argument);
     QVERIFY_EXCEPTION_THROWN(Segmenter().segment(cv::Mat()), std::invalid_argument);
     // Corrupt image data: what imdecode makes of it is empty, and that is refused clearly.
     std::vector<uchar> junk = {0x89, 'P', 'N', 'G', 1, 2, 3, 4, 5};
-    QVERIFY_EXCEPTION_THROWN(T.finder.find(cv::imdecode(junk, cv::IMREAD_GRAYSCALE)), std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(T.finder.find(cv::imdecode(junk, cv::IMREAD_GRAYSCALE)),
+                             std::invalid_argument);
     QVERIFY_EXCEPTION_THROWN(T.finder.find(cv::Mat(100, 100, CV_32FC2)), std::invalid_argument);
     const CameraModel cam = sceneCamera();
     try {
