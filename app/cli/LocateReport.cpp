@@ -136,6 +136,8 @@ nlohmann::json planJson(const PickPlan& plan, const std::string& label, const cv
     // No region of interest configured, and the view showed a table and its surroundings: the
     // table was searched alone (a finger beyond it is out of view).
     doc["belt_region_found"] = plan.belt_region_found;
+    // Parts darker and lighter than the belt: both searched, both part to the clear-grip test.
+    doc["both_polarities"] = plan.segmentation.two_sided;
     doc["instances"] = nlohmann::json::array();
     for (const InstancePlan& ip : plan.instances) doc["instances"].push_back(instanceJson(ip));
     return doc;

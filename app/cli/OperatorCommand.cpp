@@ -305,7 +305,7 @@ int runOperator(const CommandLine& args) {
         throw UsageError(e.what());
     }
     s.calib = readCalibration(args.value("--calib"));
-    const SceneRenderer renderer(s.file.camera.model(), s.file.render);
+    const SceneRenderer renderer(s.file.camera.model(), s.file.renderSettings(s.file.scene()));
 
     if (args.has("--search")) {
         const std::string what = args.value("--search");

@@ -90,7 +90,7 @@ int runRender(const CommandLine& args) {
     RenderResult result;
     const Scene scene = file.scene();
     try {
-        const SceneRenderer renderer(file.camera.model(), file.render);
+        const SceneRenderer renderer(file.camera.model(), file.renderSettings(scene));
         result = renderer.renderWithTruth(scene);
     } catch (const std::exception& e) {
         throw UsageError(scene_path + ": cannot render: " + e.what());

@@ -201,7 +201,7 @@ using namespace scene_json;
 
 ScenePartSpec parsePart(const json& p, size_t i, const std::string& source) {
     const std::string w = "parts[" + std::to_string(i) + "]";
-    allowKeys(p, source, w, {"shape", "x", "y", "theta", "base_height", "upside_down"});
+    allowKeys(p, source, w, {"shape", "x", "y", "theta", "base_height", "upside_down", "grey"});
     ScenePartSpec spec;
     if (!p.contains("shape")) fail(source, w + " has no \"shape\"");
     spec.shape = text(p, "shape", "", source, w);
@@ -216,6 +216,11 @@ ScenePartSpec parsePart(const json& p, size_t i, const std::string& source) {
     spec.base_height_mm = number(p, "base_height", 0, source, w);
     if (spec.base_height_mm < 0) fail(source, w + ".base_height must be >= 0");
     spec.upside_down = boolean(p, "upside_down", false, source, w);
+    if (p.contains("grey")) {
+        spec.grey = number(p, "grey", 0, source, w);
+        if (!(*spec.grey >= 0 && *spec.grey <= 1000))
+            fail(source, w + ".grey must be 0 .. 1000 grey levels");
+    }
     return spec;
 }
 
@@ -233,6 +238,13 @@ Scene SceneFile::scene() const {
         scene.parts.back().upside_down = p.upside_down;
     }
     return scene;
+}
+
+RenderSettings SceneFile::renderSettings(const Scene& scene) const {
+    RenderSettings out = render;
+    for (size_t i = 0; i < parts.size() && i < scene.parts.size(); ++i)
+        if (parts[i].grey) out.part_grey_by_id[scene.parts[i].id] = *parts[i].grey;
+    return out;
 }
 
 SceneFile SceneFile::fromJson(const json& doc, const std::string& source,
@@ -313,13 +325,16 @@ json SceneFile::toJson() const {
                                    {"amplitude_grey", h.amplitude_grey}});
     doc["render"] = r;
     doc["parts"] = json::array();
-    for (const ScenePartSpec& p : parts)
-        doc["parts"].push_back({{"shape", p.shape},
-                                {"x", p.pose.x},
-                                {"y", p.pose.y},
-                                {"theta", p.pose.theta_deg},
-                                {"base_height", p.base_height_mm},
-                                {"upside_down", p.upside_down}});
+    for (const ScenePartSpec& p : parts) {
+        json part = {{"shape", p.shape},
+                     {"x", p.pose.x},
+                     {"y", p.pose.y},
+                     {"theta", p.pose.theta_deg},
+                     {"base_height", p.base_height_mm},
+                     {"upside_down", p.upside_down}};
+        if (p.grey) part["grey"] = *p.grey;
+        doc["parts"].push_back(part);
+    }
     return doc;
 }
 

@@ -27,6 +27,8 @@
 //     "parts": [                      in order; a part's index is its place here (0-based)
 //       {"shape": "COIN", "x": 450, "y": 0, "theta": 30,   PartLibrary name, pose of the part's
 //        "base_height": 0, "upside_down": false}           own frame in base (mm, deg)
+//        "grey": 215                                       optional: this part's reflectance
+//                                                          (another colour), else part_grey
 //     ]
 //   }
 //
@@ -34,6 +36,7 @@
 // are not finite and shapes PartLibrary does not know. Every error is a SceneFileError whose
 // message names the file and the key.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -62,6 +65,9 @@ struct ScenePartSpec {
     PlanarPose pose;
     double base_height_mm = 0;
     bool upside_down = false;
+    // The part's own reflectance in grey levels under unit light (a part of another colour);
+    // none: the render's part_grey.
+    std::optional<double> grey;
 };
 
 // The JSON field rules every description file shares (scenes here, the cell file in
@@ -106,6 +112,8 @@ class SceneFile {
 
     // The scene on the table: table_z from the camera, parts from PartLibrary, ids 1, 2, ...
     Scene scene() const;
+    // `render` with each part's own grey, by the ids of `scene` (made by scene()).
+    RenderSettings renderSettings(const Scene& scene) const;
 
     // `source` names the document in messages; `base_dir` resolves a relative "cell".
     static SceneFile fromJson(const nlohmann::json& doc, const std::string& source,

@@ -14,6 +14,7 @@ void LocalCellVision::start(const CellVisionSetup& setup) {
         finder_.addModel(tc->model);
         reach_mm_[tc->name] = ClearGripWindow::reachMm(tc->grips);
     }
+    segmenter_ = Segmenter(finder_.segmenterSettings());  // parts of either polarity
     segmenter_.setReference(setup.empty_belt);
     // The belt model comes from the whole frame, once per image; only the windows around the
     // instances are thresholded (see ClearGripWindow for why a window is never segmented alone).

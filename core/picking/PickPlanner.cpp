@@ -38,6 +38,8 @@ PickPlanner::PickPlanner(Calibration calibration, const std::vector<PartClassRec
         finder_.addModel(model);
         classes_.push_back({model.name(), model.symmetryOrder(), record.grips});
     }
+    // The clear-grip test sees parts of either polarity, as the finder does.
+    segmenter_ = Segmenter(finder_.segmenterSettings());
 }
 
 const PickPlanner::ClassGrips* PickPlanner::classGrips(const std::string& name) const {

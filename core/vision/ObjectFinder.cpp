@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
@@ -325,9 +326,36 @@ std::vector<MatchPose> turnedAlternatives(const Level& L, int l, const TrackPoin
     return out;
 }
 
+// Which side of the belt's grey a candidate lies on, +1 brighter, -1 darker (a two-sided
+// frame's parts are of either): the sign of the summed difference from the belt model over its
+// interior samples at level 1.
+int sideOfBelt(const Candidate& fd, const cv::Mat& grey1, const cv::Mat& belt1) {
+    const double c = std::cos(fd.pose.theta), s = std::sin(fd.pose.theta);
+    double sum = 0;
+    for (const auto& q : fd.model->interiorSamples()) {
+        const double x = fd.pose.s * (c * q.x - s * q.y) + fd.pose.u;
+        const double y = fd.pose.s * (s * q.x + c * q.y) + fd.pose.v;
+        const int xi = static_cast<int>(std::floor((x - 0.5) * 0.5 + 0.5));
+        const int yi = static_cast<int>(std::floor((y - 0.5) * 0.5 + 0.5));
+        if (xi < 0 || yi < 0 || xi >= grey1.cols || yi >= grey1.rows) continue;
+        sum += grey1.at<uchar>(yi, xi) - belt1.at<float>(yi, xi);
+    }
+    return sum >= 0 ? 1 : -1;
+}
+
 }  // namespace
 
 FindResult ObjectFinder::find(const cv::Mat& image) const { return find(image, cv::Mat()); }
+
+SegmenterSettings ObjectFinder::segmenterSettings() const {
+    SegmenterSettings out = settings_.segmentation;
+    if (!settings_.both_polarities || models_.empty()) return out;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const auto& m : models_) smallest = std::min(smallest, m->model.area());
+    const double scale = std::min(settings_.scale_min, settings_.refine_scale_min);
+    out.min_part_area_px = 0.5 * smallest * scale * scale;
+    return out;
+}
 
 FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyRegion empty) const {
     const auto t0 = Clock::now();
@@ -378,7 +406,9 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyReg
         return roiCache.emplace(l, std::move(r)).first->second;
     };
     // The mask for verification, at level 1 (half resolution is plenty for sample tests).
-    const Segmenter segmenter(settings_.segmentation);
+    SegmenterSettings level1 = segmenterSettings();
+    level1.min_part_area_px /= 4;
+    const Segmenter segmenter(level1);
     const Segmentation seg = roiMask.empty() ? segmenter.segment(levels[1].grey)
                                              : segmenter.segment(levels[1].grey, roiAt(1));
     const double contrast = seg.part_contrast * seg.background_level;
@@ -609,7 +639,9 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyReg
     std::vector<Candidate> refined;
     for (auto fd : verified) {
         const auto ti = Clock::now();
-        rs.sign = static_cast<float>(fd.model->polarity() * seg.polarity);
+        const int side =
+            seg.two_sided ? sideOfBelt(fd, levels[1].grey, seg.background) : seg.polarity;
+        rs.sign = static_cast<float>(fd.model->polarity() * side);
         RefineResult r = bestRefinement(grey, fd, rs);
         if (r.pose.score < kStretchBelowScore) {
             RefineSettings stretched = rs;

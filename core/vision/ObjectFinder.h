@@ -44,6 +44,10 @@ struct FinderSettings {
     double max_belt_fraction = 0.03;  // of interior samples lying on belt
     double max_filled_holes = 0.6;    // of hole samples lying on material
     int max_candidates_per_class = 60;
+    // Parts of both polarities in one frame (a dark and a light colour of a class on a grey
+    // belt): the segmentation's min_part_area_px is then taken from the classes (see
+    // ObjectFinder::segmenterSettings).
+    bool both_polarities = true;
     SegmenterSettings segmentation;
 };
 
@@ -73,6 +77,11 @@ class ObjectFinder {
                     EmptyRegion empty = EmptyRegion::FindTable) const;
 
     const FinderSettings& settings() const { return settings_; }
+    // The segmentation settings for a full-resolution image of these classes: with
+    // both_polarities, a region of the other polarity counts as parts from half the smallest
+    // class's area at the smallest scale searched (SegmenterSettings::min_part_area_px). The
+    // clear-grip test segments with these, so that a part of either polarity blocks a finger.
+    SegmenterSettings segmenterSettings() const;
 
   private:
     struct Prepared;

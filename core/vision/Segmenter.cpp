@@ -156,6 +156,161 @@ void requireRoiFor(const cv::Mat& grey, const cv::Mat& roi) {
             std::to_string(roi.cols) + "x" + std::to_string(roi.rows));
 }
 
+// Otsu's threshold and the part level (the median above it) of kSign * `sample`'s positive
+// values, `max_value` their maximum.
+struct SideLevel {
+    double otsu = 0, level = 0;
+};
+template <int kSign>
+SideLevel otsuLevel(const std::vector<float>& sample, float max_value) {
+    constexpr float sign = static_cast<float>(kSign);
+    constexpr int bins = 256;
+    // Per-thread scratch (see medianOfNonNegative).
+    thread_local std::vector<float> fg;
+    thread_local std::vector<std::uint8_t> binOf;
+    // The bins first (a loop the compiler vectorises, divisions included), then counted in four
+    // interleaved integer histograms (no store-to-load chain on one counter).
+    binOf.resize(sample.size());
+    for (size_t i = 0; i < sample.size(); ++i)
+        binOf[i] = static_cast<std::uint8_t>(
+            std::clamp(static_cast<int>(std::max(0.0f, sign * sample[i]) / max_value * (bins - 1)),
+                       0, bins - 1));
+    std::vector<int> counts(4 * bins, 0);
+    for (size_t i = 0; i < sample.size(); ++i) ++counts[(i & 3) * bins + binOf[i]];
+    std::vector<double> hist(bins, 0.0);
+    for (int b = 0; b < bins; ++b)
+        hist[static_cast<size_t>(b)] =
+            counts[static_cast<size_t>(b)] + counts[bins + static_cast<size_t>(b)] +
+            counts[2 * bins + static_cast<size_t>(b)] + counts[3 * bins + static_cast<size_t>(b)];
+    double total = 0, sumAll = 0;
+    for (int i = 0; i < bins; ++i) {
+        total += hist[static_cast<size_t>(i)];
+        sumAll += i * hist[static_cast<size_t>(i)];
+    }
+    double wB = 0, sumB = 0, best = -1;
+    int bestT = 1;
+    for (int t = 0; t < bins - 1; ++t) {
+        wB += hist[static_cast<size_t>(t)];
+        sumB += t * hist[static_cast<size_t>(t)];
+        const double wF = total - wB;
+        if (wB <= 0 || wF <= 0) continue;
+        const double mB = sumB / wB, mF = (sumAll - sumB) / wF;
+        const double between = wB * wF * (mB - mF) * (mB - mF);
+        if (between > best) {
+            best = between;
+            bestT = t;
+        }
+    }
+    SideLevel out;
+    out.otsu = (bestT + 0.5) / (bins - 1) * max_value;
+    fg.clear();
+    for (float v : sample)
+        if (sign * v > out.otsu) fg.push_back(sign * v);
+    out.level = fg.empty() ? out.otsu : medianOfNonNegative(fg);
+    return out;
+}
+
+// Parts of the other polarity (SegmenterSettings::min_part_area_px): on the 2x2 subsample `grid`
+// of N (belt.polarity's sign), a region where -N passes the other side's threshold, as large as
+// a part, not mostly clipped, and bordered mostly by belt rather than by this side's parts (a
+// highlight on a dark part, a print on a light one). `sample`: N's values inside the region of
+// interest.
+// The other side's part level must be this share of this side's at least.
+constexpr double kMinOtherContrast = 0.2;
+// ... and this many times the threshold's noise floor (a dark cloth's shadows and gaps on
+// skimage's coins.png lie at 0.76 of it).
+constexpr double kMinOtherNoise = 1.5;
+// The border looked at, in subsample pixels: wider than the rim of a highlight on a part, where
+// the highlight's light and the part's dark add up to the belt's grey.
+constexpr int kBorderWidth = 3;
+// ... and of the region's own size (the square root of its area): a wide soft highlight's rim
+// is wide.
+constexpr double kBorderShare = 0.25;
+// A part's plateau share at least (see plateauShare): flat rendered plates 0.94-0.95, the soft
+// highlight over a dark part's end in VisionBench's glare scene 8 0.71.
+constexpr double kMinPlateauShare = 0.8;
+// Whether most of a region of the subsample (`region` at `tl` on it) is clipped in `grey`: a
+// specular highlight's core, not a part.
+bool mostlyClipped(const cv::Mat& region, const cv::Point& tl, const cv::Mat& grey) {
+    int inside = 0, clipped = 0;
+    for (int y = 0; y < region.rows; ++y)
+        for (int x = 0; x < region.cols; ++x) {
+            if (!region.at<uchar>(y, x)) continue;
+            ++inside;
+            clipped += grey.at<uchar>(2 * (tl.y + y), 2 * (tl.x + x)) >= kClippedGrey ? 1 : 0;
+        }
+    return 2 * clipped > inside;
+}
+
+// Of a region's pixels, the share at half its high level (the 90th percentile of `levels`) or
+// more: a part is a plateau ending at its sharp edge, a highlight's light fades over its width.
+double plateauShare(const cv::Mat& region, const cv::Mat& levels) {
+    std::vector<float> values;
+    for (int y = 0; y < region.rows; ++y)
+        for (int x = 0; x < region.cols; ++x)
+            if (region.at<uchar>(y, x)) values.push_back(levels.at<float>(y, x));
+    if (values.empty()) return 0;
+    auto high = values.begin() + static_cast<std::ptrdiff_t>(values.size() * 9 / 10);
+    std::nth_element(values.begin(), high, values.end());
+    const float half = 0.5f * *high;
+    const auto at_least_half =
+        std::count_if(values.begin(), values.end(), [&](float v) { return v >= half; });
+    return static_cast<double>(at_least_half) / static_cast<double>(values.size());
+}
+
+void findOtherSide(const cv::Mat& grey, const std::vector<float>& sample, const cv::Mat& grid,
+                   const cv::Mat& roi, double floorT, const SegmenterSettings& settings,
+                   BeltModel& belt) {
+    // Too few pixels of the other sign off the noise for a part: most frames stop here.
+    const double min_area = settings.min_part_area_px / 4;  // subsample pixels
+    const float below = static_cast<float>(-floorT);
+    float otherMax = 0;
+    std::size_t off = 0;
+    for (float v : sample) {
+        off += v < below ? 1 : 0;
+        otherMax = std::max(otherMax, -v);
+    }
+    if (static_cast<double>(off) < min_area) return;
+    const SideLevel side = otsuLevel<-1>(sample, otherMax);
+    // A part's contrast, not the belt's unevenness, a soft light on it or its noise.
+    if (side.level < kMinOtherContrast * belt.part_contrast || side.level < kMinOtherNoise * floorT)
+        return;
+    const double threshold =
+        std::max(floorT, std::min(side.otsu, settings.max_edge_fraction * side.level));
+    cv::Mat other = -grid > threshold, ours = grid > belt.threshold;
+    if (!roi.empty()) {
+        cv::Mat inside;
+        cv::resize(roi, inside, grid.size(), 0, 0, cv::INTER_NEAREST);
+        other.setTo(0, inside == 0);
+    }
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(other, labels, stats, centroids, 8, CV_32S);
+    for (int i = 1; i < n; ++i) {
+        if (stats.at<int>(i, cv::CC_STAT_AREA) < min_area) continue;
+        const int w = std::max(kBorderWidth,
+                               static_cast<int>(std::lround(
+                                   kBorderShare * std::sqrt(stats.at<int>(i, cv::CC_STAT_AREA)))));
+        const cv::Rect box =
+            cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - w, stats.at<int>(i, cv::CC_STAT_TOP) - w,
+                     stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * w,
+                     stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * w) &
+            cv::Rect(0, 0, grid.cols, grid.rows);
+        const cv::Mat region = labels(box) == i;
+        if (mostlyClipped(region, box.tl(), grey)) continue;
+        if (plateauShare(region, -grid(box)) < kMinPlateauShare) continue;
+        cv::Mat ring;
+        cv::dilate(region, ring,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * w + 1, 2 * w + 1}));
+        ring &= ~region;
+        const int border = cv::countNonZero(ring);
+        if (border > 0 && cv::countNonZero(ring & ours(box)) < 0.5 * border) {
+            belt.two_sided = true;
+            belt.other_threshold = threshold;
+            belt.other_contrast = side.level;
+            return;
+        }
+    }
+}
 }  // namespace
 
 BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) const {
@@ -326,8 +481,7 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) cons
     const RowFlattener flatten(belt);
     const int per_row = (grey.cols + 1) / 2;
     // Per-thread scratch (see medianOfNonNegative).
-    thread_local std::vector<float> sample, absS, fg;
-    thread_local std::vector<std::uint8_t> binOf;
+    thread_local std::vector<float> sample, absS, grid;
     sample.resize(static_cast<size_t>(per_row) * static_cast<size_t>((grey.rows + 1) / 2));
     for (int y = 0, k = 0; y < grey.rows; y += 2, ++k)
         flatten(grey.ptr<uchar>(y), y, 0, grey.cols, 2,
@@ -343,6 +497,8 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) cons
             if (beltRow[std::min(small.cols - 1, 2 * j * small.cols / grey.cols)])
                 absS.push_back(std::fabs(row[j]));
     }
+    // The subsample as an image (rows of per_row), for the other side's regions.
+    if (settings_.min_part_area_px > 0) grid = sample;
     if (!roi.empty()) {
         // Only the pixels inside the region count for the noise and the threshold.
         size_t kept = 0;
@@ -395,46 +551,15 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) cons
         belt.part_contrast = 0;
         return belt;
     }
-    constexpr int bins = 256;
-    // The bins first (a loop the compiler vectorises, divisions included), then counted in four
-    // interleaved integer histograms (no store-to-load chain on one counter).
-    binOf.resize(sample.size());
-    for (size_t i = 0; i < sample.size(); ++i)
-        binOf[i] = static_cast<std::uint8_t>(std::clamp(
-            static_cast<int>(std::max(0.0f, sample[i]) / maxV * (bins - 1)), 0, bins - 1));
-    std::vector<int> counts(4 * bins, 0);
-    for (size_t i = 0; i < sample.size(); ++i) ++counts[(i & 3) * bins + binOf[i]];
-    std::vector<double> hist(bins, 0.0);
-    for (int b = 0; b < bins; ++b)
-        hist[static_cast<size_t>(b)] =
-            counts[static_cast<size_t>(b)] + counts[bins + static_cast<size_t>(b)] +
-            counts[2 * bins + static_cast<size_t>(b)] + counts[3 * bins + static_cast<size_t>(b)];
-    double total = 0, sumAll = 0;
-    for (int i = 0; i < bins; ++i) {
-        total += hist[static_cast<size_t>(i)];
-        sumAll += i * hist[static_cast<size_t>(i)];
-    }
-    double wB = 0, sumB = 0, best = -1;
-    int bestT = 1;
-    for (int t = 0; t < bins - 1; ++t) {
-        wB += hist[static_cast<size_t>(t)];
-        sumB += t * hist[static_cast<size_t>(t)];
-        const double wF = total - wB;
-        if (wB <= 0 || wF <= 0) continue;
-        const double mB = sumB / wB, mF = (sumAll - sumB) / wF;
-        const double between = wB * wF * (mB - mF) * (mB - mF);
-        if (between > best) {
-            best = between;
-            bestT = t;
-        }
-    }
-    const double otsu = (bestT + 0.5) / (bins - 1) * maxV;
-    fg.clear();
-    for (float v : sample)
-        if (v > otsu) fg.push_back(v);
-    const double level = fg.empty() ? otsu : medianOfNonNegative(fg);
-    belt.part_contrast = level;
-    belt.threshold = std::max(floorT, std::min(otsu, settings_.max_edge_fraction * level));
+    const SideLevel side = otsuLevel<1>(sample, maxV);
+    belt.part_contrast = side.level;
+    belt.threshold =
+        std::max(floorT, std::min(side.otsu, settings_.max_edge_fraction * side.level));
+    if (settings_.min_part_area_px > 0)
+        findOtherSide(
+            grey, sample,
+            cv::Mat(static_cast<int>(grid.size()) / per_row, per_row, CV_32F, grid.data()), roi,
+            floorT, settings_, belt);
     return belt;
 }
 
@@ -442,6 +567,18 @@ namespace {
 // The factor from N to the normalised image (1 = the part level; N itself for an empty scene).
 float toPartLevel(const BeltModel& belt) {
     return belt.empty_scene ? 1.0f : static_cast<float>(1.0 / belt.part_contrast);
+}
+
+// A two-sided frame's row: the mask of either side and, in place of N, each side's level.
+void levelBothSides(const BeltModel& belt, float* N, uchar* mask, int n) {
+    const float thr = static_cast<float>(belt.threshold);
+    const float other_thr = static_cast<float>(belt.other_threshold);
+    const float ours = static_cast<float>(1.0 / belt.part_contrast);
+    const float theirs = static_cast<float>(1.0 / belt.other_contrast);
+    for (int x = 0; x < n; ++x) {
+        mask[x] = N[x] > thr || -N[x] > other_thr ? 255 : 0;
+        N[x] = N[x] >= 0 ? N[x] * ours : -N[x] * theirs;
+    }
 }
 }  // namespace
 
@@ -452,6 +589,7 @@ Segmentation Segmenter::segment(const cv::Mat& image, const cv::Mat& roi) const 
     const BeltModel belt = fitBeltOnGrey(grey, roi);
     Segmentation out;
     out.polarity = belt.polarity;
+    out.two_sided = belt.two_sided;
     out.noise_sigma = belt.noise_sigma;
     out.background_level = belt.background_level;
     out.part_contrast = belt.part_contrast;
@@ -475,6 +613,15 @@ Segmentation Segmenter::segment(const cv::Mat& image, const cv::Mat& roi) const 
         const uchar* g = grey.ptr<uchar>(y);
         const uchar* inside = roi.empty() ? nullptr : roi.ptr<uchar>(y);
         flatten(g, y, 0, grey.cols, 1, N);
+        if (belt.two_sided) {
+            levelBothSides(belt, N, m, grey.cols);
+            for (int x = 0; x < grey.cols; ++x)
+                if (!m[x] && (!inside || inside[x])) {
+                    ++belt_pixels;
+                    belt_clipped += (g[x] == 0 || g[x] >= kClippedGrey) ? 1 : 0;
+                }
+            continue;
+        }
         for (int x = 0; x < grey.cols; ++x) {
             m[x] = !belt.empty_scene && N[x] > thr ? 255 : 0;
             N[x] *= toLevel;
@@ -498,7 +645,11 @@ double maskEdgeShare(const BeltModel& belt) {
     // pixels round to one grey level, and the rounding alone moves a pixel that far.
     const double half_grey = belt.background_level > 0 ? 0.5 / belt.background_level : 0;
     const double noise = std::max(belt.noise_sigma, half_grey);
-    return std::min(1.0, (belt.threshold + 3 * noise) / belt.part_contrast);
+    const double ours = (belt.threshold + 3 * noise) / belt.part_contrast;
+    // The worse side's: a pixel called belt may hold that much of a part of either.
+    const double theirs =
+        belt.two_sided ? (belt.other_threshold + 3 * noise) / belt.other_contrast : 0;
+    return std::min(1.0, std::max(ours, theirs));
 }
 
 cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt, const cv::Rect& window,
@@ -525,6 +676,11 @@ cv::Mat Segmenter::maskInWindow(const cv::Mat& image, const BeltModel& belt, con
         const int y = window.y + r;
         flatten(grey.ptr<uchar>(y), y, window.x, window.x + window.width, 1, N.data());
         uchar* m = mask.ptr<uchar>(r);
+        if (belt.two_sided) {
+            levelBothSides(belt, N.data(), m, window.width);
+            if (levels) std::copy(N.begin(), N.end(), levels->ptr<float>(r));
+            continue;
+        }
         for (int x = 0; x < window.width; ++x)
             m[x] = !belt.empty_scene && N[static_cast<size_t>(x)] > thr ? 255 : 0;
         if (!levels) continue;

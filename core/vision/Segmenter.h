@@ -39,13 +39,23 @@ struct SegmenterSettings {
     // With a reference: a fitted gain k = B / reference outside [1 / this, this] is flagged
     // doubtful (the "belt" was not the belt; exposure drift between frames stays well inside).
     double max_reference_gain_change = 1.5;
+    // Parts of both polarities (a black and a white part on a grey belt): when the pixels of the
+    // sign opposite the polarity form a region of at least this many pixels (of the segmented
+    // image) that is bordered mostly by belt -- a part lying on it, not a highlight or a print
+    // inside a part, which the part borders -- both signs are foreground. The finder and the
+    // clear-grip test set it to half their smallest class's area (ObjectFinder::
+    // segmenterSettings); 0: one polarity only.
+    double min_part_area_px = 0;
 };
 
 struct Segmentation {
-    cv::Mat mask;                 // CV_8U, 255 = foreground (part), 0 = background
-    cv::Mat normalized;           // CV_32F, 0 = background, ~1 = part level (polarity corrected)
-    cv::Mat background;           // CV_32F, the belt brightness model B in grey levels
-    int polarity = 1;             // +1: parts brighter than the belt, -1: darker
+    cv::Mat mask;        // CV_8U, 255 = foreground (part), 0 = background
+    cv::Mat normalized;  // CV_32F, 0 = background, ~1 = part level (polarity corrected)
+    cv::Mat background;  // CV_32F, the belt brightness model B in grey levels
+    int polarity = 1;    // +1: parts brighter than the belt, -1: darker
+    // Parts of both polarities were found (SegmenterSettings::min_part_area_px): the mask holds
+    // both, and `normalized` is each side's |I / B - 1| over that side's part level (>= 0).
+    bool two_sided = false;
     double threshold = 0;         // on `normalized`
     double part_contrast = 0;     // |I / B - 1| typical on parts (the part level)
     double noise_sigma = 0;       // robust sigma of the flattened background

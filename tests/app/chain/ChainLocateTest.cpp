@@ -328,6 +328,42 @@ class ChainLocateTest : public QObject {
     // outside is out of view. Given per run (--roi) or stored with the calibration.
     // An exposure that clips the belt is measured and named: the glare rule cannot tell a
     // highlight open to clipped belt from missing material there (README, glare).
+    // Parts of other colours on a grey belt: the run scene's parts rendered alternately darker
+    // and lighter than the belt (scene files' per-part "grey"). Every class part is found where
+    // the renderer drew it, and the frame reports both polarities.
+    void locate_partsDarkerAndLighterThanTheBelt_allFound() {
+        json scene = readJsonFile(samplesCell() + "/run_01.json");
+        scene["cell"] = (samplesCell() + "/cell.json").toStdString();
+        scene["render"]["belt_grey"] = 128;
+        for (size_t i = 0; i < scene["parts"].size(); ++i)
+            scene["parts"][i]["grey"] = i % 2 ? 215 : 45;
+        const QString scene_path = dir_.filePath("both_polarities.json");
+        QFile f(scene_path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QByteArray::fromStdString(scene.dump(2)));
+        f.close();
+        const QString image = dir_.filePath("both_polarities.png");
+        const QString truth_path = image + ".truth.json";
+        CliRun r;
+        const QStringList a{"render", "--scene", scene_path, "--out", image, "--truth", truth_path};
+        VG_OK(r, a);
+        const json truth = readJsonFile(truth_path);
+        const json doc = locate(image);
+        QVERIFY(doc.is_object());
+        QVERIFY2(doc["both_polarities"].get<bool>(), doc.dump().c_str());
+        int found[2] = {0, 0};  // darker, lighter
+        for (const json& part : truth["parts"]) {
+            const double u = part["u"], v = part["v"];
+            for (const json& i : doc["instances"])
+                if (std::hypot(i["u"].get<double>() - u, i["v"].get<double>() - v) < 1.0 &&
+                    i["model"] == part["shape"])
+                    ++found[part["index"].get<int>() % 2];
+        }
+        QCOMPARE(found[0], 3);
+        QCOMPARE(found[1], 3);
+        QCOMPARE(int(doc["instances"].size()), 6);
+    }
+
     void locate_clippedBelt_isReportedAndWarned() {
         const QString image = dir_.filePath("clip_run01.png");
         CliRun r;

@@ -79,6 +79,37 @@ class SceneFileTest : public QObject {
         QVERIFY(!QFile::exists(b + ".tmp"));
     }
 
+    // A part of another colour: its own grey, kept through a save, rendered as given; the
+    // others take the render's part_grey.
+    void partGrey_rendersThatPartInItsOwnGrey() {
+        QTemporaryDir dir;
+        const QString a = dir.filePath("a.json"), b = dir.filePath("b.json");
+        writeText(a, R"({"camera": {"width": 320, "height": 240}, "render": {"belt_grey": 128,
+            "part_grey": 40}, "parts": [{"shape": "COIN", "x": 425, "y": 0, "grey": 220},
+            {"shape": "COIN", "x": 475, "y": 0}]})");
+        const SceneFile f = SceneFile::load(a.toStdString());
+        QCOMPARE(*f.parts[0].grey, 220.0);
+        QVERIFY(!f.parts[1].grey);
+        f.save(b.toStdString());
+        const SceneFile g = SceneFile::load(b.toStdString());
+        QCOMPARE(g.toJson(), f.toJson());
+        const visguide::Scene scene = g.scene();
+        const visguide::RenderResult rr =
+            visguide::SceneRenderer(g.camera.model(), g.renderSettings(scene))
+                .renderWithTruth(scene);
+        double lit = 0, dark = 0;
+        for (const auto& t : rr.parts) {
+            const cv::Point c(cvRound(t.uv_C.x()), cvRound(t.uv_C.y()));
+            double lo = 0, hi = 0;  // over a window around C (which may lie in a hole)
+            cv::minMaxLoc(rr.image(cv::Rect(c - cv::Point(20, 20), cv::Size(41, 41))), &lo, &hi);
+            if (t.id == scene.parts[0].id)
+                lit = hi;
+            else
+                dark = lo;
+        }
+        QVERIFY2(lit > 200 && dark < 60, qPrintable(QString("%1 %2").arg(lit).arg(dark)));
+    }
+
     void cell_isMergedAndOverriddenKeyByKey() {
         QTemporaryDir dir;
         writeText(dir.filePath("cell.json"),
@@ -107,6 +138,8 @@ class SceneFileTest : public QObject {
                                      << "camera.x must be a number";
         QTest::newRow("unknown key") << R"({"parts": [{"shape": "LIG", "thetta": 3}]})"
                                      << "unknown key \"thetta\" in parts[0]";
+        QTest::newRow("bad part grey") << R"({"parts": [{"shape": "LIG", "grey": -3}]})"
+                                       << "parts[0].grey must be 0 .. 1000";
         QTest::newRow("bad polarity") << R"({"render": {"polarity": "grey"}})"
                                       << "render.polarity \"grey\"";
         QTest::newRow("bad gradient") << R"({"render": {"gradient": 1.5}})"

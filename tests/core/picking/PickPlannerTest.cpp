@@ -60,6 +60,59 @@ class PickPlannerTest : public QObject {
         }
     }
 
+    // A part lighter than the belt beside a dark one (parts of other colours on a grey belt): its
+    // pixels are part to the clear-grip test, so a grip whose finger would land on it is not
+    // clear. Segmented with one polarity it was belt, and the same grip was clear.
+    void partOfTheOtherPolarity_blocksAFinger() {
+        const SampleCell cell = SampleCell::build({"LIG", "COIN"});
+        PickSettings settings;
+        settings.X_flange_tool = cell.X_flange_tool;
+        const std::vector<PartClassRecord> records = {record(cell.taught("LIG"))};
+        const PickPlanner planner(cell.calib, records, settings);
+        settings.finder.both_polarities = false;
+        const PickPlanner onePolarity(cell.calib, records, settings);
+        const auto lig = cell.taught("LIG").shape, coin = cell.taught("COIN").shape;
+        int blocked = 0, over = 0;
+        for (int k = 0; k < 24; ++k) {  // the light COIN around the LIG, 30 degrees apart
+            Scene scene;
+            scene.table_z = cell.table_z;
+            const Eigen::Vector2d cl = lig->centroid(), cc = coin->centroid();
+            const int dark = scene.addPart(lig, PlanarPose{450 - cl.x(), -cl.y(), 35});
+            const double a = k * CV_PI / 6, r = k < 12 ? 30 : 24;
+            const int light = scene.addPart(
+                coin, PlanarPose{450 + r * std::cos(a) - cc.x(), r * std::sin(a) - cc.y(), 0});
+            RenderSettings rs = cell.render;
+            rs.belt_grey = 128;
+            rs.part_grey_by_id = {{dark, 45}, {light, 175}};  // the fewer outliers
+            const cv::Mat image = SceneRenderer(cell.camera, rs).render(scene);
+            const PickPlan both = planner.plan(image), one = onePolarity.plan(image);
+            QVERIFY(both.segmentation.two_sided);
+            QVERIFY(!one.segmentation.two_sided);
+            QCOMPARE(both.instances.size(), size_t(1));  // the COIN is no class here
+            QCOMPARE(one.instances.size(), size_t(1));
+            const auto& gb = both.instances[0].grips;
+            const auto& go = one.instances[0].grips;
+            QCOMPARE(gb.size(), go.size());
+            for (size_t g = 0; g < gb.size(); ++g) {
+                int onLight = 0;
+                for (const FingerClearance& f : gb[g].clearance.fingers)
+                    onLight += f.foreground_pixels;
+                if (onLight > 0) {
+                    ++over;
+                    QVERIFY(!gb[g].clear);
+                }
+                // The light part is belt to a one-polarity test: the grip was clear there.
+                if (go[g].clear && !gb[g].clear) ++blocked;
+            }
+        }
+        qInfo(
+            "%d grips with a finger over the light part; %d clear to a one-polarity test and "
+            "refused now",
+            over, blocked);
+        QVERIFY(over > 0);
+        QVERIFY(blocked >= over);
+    }
+
     // Parts of three sample classes lying touching and close: each instance's window (cut from the
     // frame's mask) gives every finger the counts, visibility and clear decision of the whole
     // mask, and the clearance too wherever a part lies within the window's reach.

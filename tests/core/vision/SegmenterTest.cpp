@@ -63,6 +63,76 @@ double partShareOfStrip(const Segmentation& seg, int i) {
     return cv::countNonZero(column) / double(kStripBottom - kStripTop);
 }
 
+// A grey belt (128) with a dark part (50) and a light one (210) of each shape: a disc, a plate, a
+// ring; Gaussian noise. The light ones are the fewer pixels, so the frame's polarity is dark.
+cv::Mat bothPolarities(unsigned seed) {
+    cv::Mat img(480, 640, CV_32F, cv::Scalar(128));
+    for (int i = 0; i < 2; ++i) {
+        const cv::Scalar grey(i == 0 ? 50 : 210);
+        const int y = i == 0 ? 120 : 340, r = i == 0 ? 50 : 40;
+        cv::circle(img, cv::Point(110, y), r, grey, cv::FILLED, cv::LINE_AA);
+        cv::rectangle(img, cv::Rect(240, y - r, 2 * r + 40, 2 * r), grey, cv::FILLED);
+        cv::circle(img, cv::Point(520, y), r, grey, cv::FILLED, cv::LINE_AA);
+        cv::circle(img, cv::Point(520, y), r / 3, cv::Scalar(128), cv::FILLED, cv::LINE_AA);
+    }
+    cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+    cv::Mat noise(img.size(), CV_32F);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 2.0);
+    img += noise;
+    cv::Mat out;
+    img.convertTo(out, CV_8U);
+    return out;
+}
+// Where bothPolarities put the parts' insides (3 px in from every edge) and the belt (3 px out).
+cv::Mat insideOfParts(int polarity_index) {
+    cv::Mat m(480, 640, CV_8U, cv::Scalar(0));
+    const int y = polarity_index == 0 ? 120 : 340, r = polarity_index == 0 ? 50 : 40;
+    cv::circle(m, cv::Point(110, y), r - 3, cv::Scalar(255), cv::FILLED);
+    cv::rectangle(m, cv::Rect(243, y - r + 3, 2 * r + 34, 2 * r - 6), cv::Scalar(255), cv::FILLED);
+    cv::circle(m, cv::Point(520, y), r - 3, cv::Scalar(255), cv::FILLED);
+    cv::circle(m, cv::Point(520, y), r / 3 + 3, cv::Scalar(0), cv::FILLED);
+    return m;
+}
+cv::Mat beltOfBothPolarities() {
+    cv::Mat parts(480, 640, CV_8U, cv::Scalar(0));
+    for (int i = 0; i < 2; ++i) {
+        const int y = i == 0 ? 120 : 340, r = i == 0 ? 50 : 40;
+        cv::circle(parts, cv::Point(110, y), r + 3, cv::Scalar(255), cv::FILLED);
+        cv::rectangle(parts, cv::Rect(237, y - r - 3, 2 * r + 46, 2 * r + 6), cv::Scalar(255),
+                      cv::FILLED);
+        cv::circle(parts, cv::Point(520, y), r + 3, cv::Scalar(255), cv::FILLED);
+        cv::circle(parts, cv::Point(520, y), r / 3 - 3, cv::Scalar(0), cv::FILLED);
+    }
+    return parts == 0;
+}
+
+// Dark parts (60) on a light belt (200) with what is brighter than the belt but no part:
+// a soft highlight over one part's end, partly clipped, open to the belt; a light print inside
+// another; a soft patch of light on the belt; noise.
+cv::Mat darkPartsWithLight(unsigned seed) {
+    cv::Mat img(480, 640, CV_32F, cv::Scalar(200));
+    cv::rectangle(img, cv::Rect(60, 60, 240, 60), cv::Scalar(60), cv::FILLED);
+    cv::rectangle(img, cv::Rect(360, 60, 200, 120), cv::Scalar(60), cv::FILLED);
+    cv::rectangle(img, cv::Rect(400, 90, 100, 50), cv::Scalar(230), cv::FILLED);  // the print
+    cv::rectangle(img, cv::Rect(80, 300, 160, 100), cv::Scalar(60), cv::FILLED);
+    cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+    for (int y = 0; y < img.rows; ++y)
+        for (int x = 0; x < img.cols; ++x) {
+            const double end = std::hypot(x - 290, y - 90), patch = std::hypot(x - 450, y - 360);
+            img.at<float>(y, x) +=
+                static_cast<float>(300 * std::exp(-end * end / (2 * 30 * 30)) +
+                                   60 * std::exp(-patch * patch / (2 * 50 * 50)));
+        }
+    cv::Mat noise(img.size(), CV_32F);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 2.0);
+    img += noise;
+    cv::Mat out;
+    img.convertTo(out, CV_8U);  // saturates: the highlight's core clips at 255
+    return out;
+}
+
 std::vector<cv::Rect> windows(const cv::Size& size) {
     std::vector<cv::Rect> out = {cv::Rect(0, 0, size.width, size.height), cv::Rect(0, 0, 1, 1),
                                  cv::Rect(size.width - 1, size.height - 1, 1, 1)};
@@ -205,6 +275,52 @@ class SegmenterTest : public QObject {
         }
         // Nothing stands out of an empty belt: the share is unknown, so the worst.
         QCOMPARE(segmenter.segment(synthetic(150, 60, 0.1, 4, true)).edge_share, 1.0);
+    }
+
+    // Parts darker and lighter than the belt in one frame: with the classes' area given, the mask
+    // holds both, each at its own level, window masks still equal the frame's; without it, the
+    // side the fewer pixels take is belt, as before.
+    void bothPolarities_bothForeground_eachAtItsLevel() {
+        const cv::Mat frame = bothPolarities(3);
+        const Segmentation one = Segmenter().segment(frame);
+        QVERIFY(!one.two_sided);
+        QCOMPARE(one.polarity, -1);
+        QCOMPARE(cv::countNonZero(one.mask & insideOfParts(1)), 0);
+
+        SegmenterSettings settings;
+        settings.min_part_area_px = 0.5 * CV_PI * 40 * 40;  // half the smaller disc
+        const Segmenter segmenter(settings);
+        const Segmentation both = segmenter.segment(frame);
+        QVERIFY(both.two_sided);
+        for (int side = 0; side < 2; ++side) {
+            const cv::Mat inside = insideOfParts(side);
+            QCOMPARE(cv::countNonZero(both.mask & inside), cv::countNonZero(inside));
+            double lo = 0, hi = 0;
+            cv::minMaxLoc(both.normalized, &lo, &hi, nullptr, nullptr, inside);
+            QVERIFY2(lo > 0.8 && hi < 1.25,
+                     qPrintable(QString("side %1: levels %2 .. %3").arg(side).arg(lo).arg(hi)));
+        }
+        QCOMPARE(cv::countNonZero(both.mask & beltOfBothPolarities()), 0);
+        const BeltModel model = segmenter.fitBelt(frame);
+        QVERIFY(model.two_sided);
+        QCOMPARE(both.edge_share, maskEdgeShare(model));
+        for (const cv::Rect& w : windows(frame.size())) {
+            cv::Mat levels;
+            const cv::Mat m = segmenter.maskInWindow(frame, model, w, &levels);
+            QCOMPARE(cv::countNonZero(m != both.mask(w)), 0);
+            QCOMPARE(cv::norm(levels, both.normalized(w), cv::NORM_INF), 0.0);
+        }
+    }
+
+    // What is lighter than the belt on a frame of dark parts but is no part -- a soft highlight
+    // over a part's end (clipped at its core, open to the belt), a light print inside a part, a
+    // soft patch of light on the belt -- leaves the frame one-sided.
+    void lightThatIsNoPart_leavesOnePolarity() {
+        SegmenterSettings settings;
+        settings.min_part_area_px = 0.5 * 100 * 50;
+        const Segmentation seg = Segmenter(settings).segment(darkPartsWithLight(4));
+        QCOMPARE(seg.polarity, -1);
+        QVERIFY(!seg.two_sided);
     }
 
     void maskInWindow_badArguments_throw() {

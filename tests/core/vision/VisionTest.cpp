@@ -159,6 +159,7 @@ class VisionTest : public QObject {
     void find_touchingScenes_targetsMet();
     void find_harderScenes_targetsMet();
     void find_distractorsAndTexture_giveNoInstance();
+    void find_partsOfBothPolarities_allFoundAsAccurately();
     void find_coveredAndPartlyOutOfView_found();
     void find_glareOpenToAClippedBelt_partFoundShorterStripNot_data();
     void find_glareOpenToAClippedBelt_partFoundShorterStripNot();
@@ -483,6 +484,44 @@ void VisionTest::find_distractorsAndTexture_giveNoInstance() {
     // Texture alone.
     const FindResult empty = T.finder.find(SceneRenderer(cam, rs).render(Scene{}));
     QCOMPARE(static_cast<int>(empty.instances.size()), 0);
+}
+
+// Parts of other colours on a grey belt: half of them darker than the belt (as the classes were
+// trained), half lighter, in one frame. Every part is found, none falsely, with the accuracy of
+// one-colour scenes; the lighter ones were belt to a segmentation of one polarity.
+void VisionTest::find_partsOfBothPolarities_allFoundAsAccurately() {
+    Trained& T = trained();
+    SceneMaker maker(T.cam);
+    Score sc;
+    int lighter = 0;
+    for (int s = 0; s < 4; ++s) {
+        std::mt19937 rng(static_cast<unsigned>(5200 + s));
+        std::vector<PlacedTruth> placed;
+        const Scene scene = maker.make(rng, SceneSpec{}, placed);
+        RenderSettings rs = lit(0.9 + 0.1 * s);
+        rs.belt_grey = 128;
+        rs.seed = static_cast<std::uint64_t>(5300 + s);
+        for (size_t i = 0; i < scene.parts.size(); ++i)
+            if (i % 2 == 1) {
+                rs.part_grey_by_id[scene.parts[i].id] = 215;
+                ++lighter;
+            } else {
+                rs.part_grey_by_id[scene.parts[i].id] = 45;
+            }
+        const RenderResult rr = SceneRenderer(T.cam, rs).renderWithTruth(scene);
+        evaluate(scene, rr, placed, T.finder.find(rr.image), sc);
+    }
+    for (const auto& m : sc.misses) qWarning("missed %s", m.c_str());
+    const double rmsPos = std::sqrt(sc.se_pos / sc.n), rmsAng = std::sqrt(sc.se_ang / sc.n);
+    qInfo(
+        "both polarities: %d of %d found (%d lighter than the belt), %d false, pos RMS %.4f px, "
+        "angle RMS %.4f deg",
+        sc.hits, sc.truths, lighter, sc.wrong, rmsPos, rmsAng);
+    QVERIFY(lighter >= 12);
+    QCOMPARE(sc.hits, sc.truths);
+    QCOMPARE(sc.wrong, 0);
+    QVERIFY2(rmsPos <= 0.05, qPrintable(QString("position RMS %1 px").arg(rmsPos)));
+    QVERIFY2(rmsAng <= 0.03, qPrintable(QString("angle RMS %1 deg").arg(rmsAng)));
 }
 
 void VisionTest::find_coveredAndPartlyOutOfView_found() {
