@@ -111,8 +111,20 @@ Segmenter::Segmenter(SegmenterSettings settings) : settings_(settings) {
         throw std::invalid_argument("Segmenter: model_downsample must be >= 1");
     if (settings_.expected_polarity < -1 || settings_.expected_polarity > 1)
         throw std::invalid_argument("Segmenter: expected_polarity must be -1, 0 or +1");
+    if (settings_.polarity < -1 || settings_.polarity > 1)
+        throw std::invalid_argument("Segmenter: polarity must be -1, 0 or +1");
     if (!(settings_.max_reference_gain_change > 1))
         throw std::invalid_argument("Segmenter: max_reference_gain_change must be > 1");
+}
+
+Segmenter Segmenter::withPolarity(int polarity) const {
+    SegmenterSettings settings = settings_;
+    settings.polarity = polarity;
+    Segmenter out(settings);  // checks it
+    out.reference_ = reference_;
+    out.reference_small_ = reference_small_;
+    out.reference_mean_ = reference_mean_;
+    return out;
 }
 
 void Segmenter::setReference(const cv::Mat& empty_scene) {
@@ -466,7 +478,7 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) cons
     }
     BeltModel belt;
     belt.image_size = grey.size();
-    belt.polarity = pos >= neg ? 1 : -1;
+    belt.polarity = settings_.polarity != 0 ? settings_.polarity : pos >= neg ? 1 : -1;
 
     if (!reference_.empty()) {
         belt.reference = reference_;

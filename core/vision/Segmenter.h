@@ -46,6 +46,10 @@ struct SegmenterSettings {
     // clear-grip test set it to half their smallest class's area (ObjectFinder::
     // segmenterSettings); 0: one polarity only.
     double min_part_area_px = 0;
+    // +1 / -1: the parts are the pixels brighter / darker than the belt, whatever most outliers
+    // are (training on a part the operator pointed at, of the frame's other polarity); 0: the
+    // sign most outliers share.
+    int polarity = 0;
 };
 
 struct Segmentation {
@@ -105,6 +109,8 @@ class Segmenter {
                          cv::Mat* levels = nullptr) const;
 
     const SegmenterSettings& settings() const { return settings_; }
+    // This segmenter (reference included) taking `polarity` (SegmenterSettings::polarity).
+    Segmenter withPolarity(int polarity) const;
 
   private:
     BeltModel fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -189,15 +190,34 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
         throw std::invalid_argument(trainingName(name) + ": the pixel is not inside the " +
                                     std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
                                     " image");
-    const Segmentation seg = segmenter.segment(grey, selection.roi);
+    Segmentation seg = segmenter.segment(grey, selection.roi);
     BlobAnalyzer analyzer(kMinPartArea);
-    const std::vector<Blob> blobs = analyzer.analyze(seg);
+    std::vector<Blob> blobs = analyzer.analyze(seg);
     if (blobs.empty())
         throw std::runtime_error(trainingName(name) +
                                  ": the training image holds no part (no foreground region "
                                  "of at least " +
                                  std::to_string(static_cast<int>(kMinPartArea)) + " px)");
-    const Blob& blob = selectTrainingBlob(name, blobs, analyzer.labels, selection);
+    // The part the operator chose may stand out of the belt the other way than most of the
+    // frame does (parts of other colours): then it is trained as the other polarity, with a
+    // segmenter taking that one (for the half-resolution mask below too).
+    std::optional<Segmenter> other_side;
+    Blob blob;
+    try {
+        blob = selectTrainingBlob(name, blobs, analyzer.labels, selection);
+    } catch (const std::runtime_error&) {
+        if (!(selection.has_at || selection.has_rect) || segmenter.settings().polarity != 0) throw;
+        other_side = segmenter.withPolarity(-seg.polarity);
+        Segmentation other = other_side->segment(grey, selection.roi);
+        BlobAnalyzer other_analyzer(kMinPartArea);
+        std::vector<Blob> other_blobs = other_analyzer.analyze(other);
+        if (other_blobs.empty()) throw;
+        blob = selectTrainingBlob(name, other_blobs, other_analyzer.labels, selection);
+        seg = std::move(other);
+        analyzer = std::move(other_analyzer);
+        blobs = std::move(other_blobs);
+    }
+    const Segmenter& used = other_side ? *other_side : segmenter;
 
     ShapeModel m;
     m.name_ = name;
@@ -331,8 +351,7 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
     cv::Mat half;
     cv::resize(grey, half, cv::Size(grey.cols / 2, grey.rows / 2), 0, 0, cv::INTER_AREA);
     const cv::Mat mask1 =
-        segmenter
-            .segment(half, selection.roi.empty() ? cv::Mat() : halfRoi(selection.roi, half.size()))
+        used.segment(half, selection.roi.empty() ? cv::Mat() : halfRoi(selection.roi, half.size()))
             .mask;
     // A pixel's whole 3x3 neighbourhood must agree: the tracked pose is within a level-1 pixel.
     cv::Mat solid1, empty1;

@@ -450,13 +450,19 @@ class RealPhotoTest : public QObject {
         QTest::addColumn<int>("x");
         QTest::addColumn<int>("y");
         QTest::addColumn<int>("size");
-        QTest::newRow("jar lid") << 188 << 17 << 80;
-        QTest::newRow("coin") << 183 << 282 << 52;
+        // Two of the four copies of another colour: their grey mirrored about the desk's, so
+        // they stand out of it the other way (the trained copy keeps its own).
+        QTest::addColumn<bool>("other_colour");
+        QTest::newRow("jar lid") << 188 << 17 << 80 << false;
+        QTest::newRow("coin") << 183 << 282 << 52 << false;
+        QTest::newRow("jar lid, two of another colour") << 188 << 17 << 80 << true;
+        QTest::newRow("coin, two of another colour") << 183 << 282 << 52 << true;
     }
     void find_composedRealCutouts_withinHalfPixelOfTheLaidPose() {
         QFETCH(int, x);
         QFETCH(int, y);
         QFETCH(int, size);
+        QFETCH(bool, other_colour);
         const cv::Mat stuff = readGrey(std::string(kOpencvData) + "stuff.jpg");
         QVERIFY(!stuff.empty());
         const cv::Mat patch = stuff(cv::Rect(x, y, size, size)).clone();
@@ -481,7 +487,20 @@ class RealPhotoTest : public QObject {
                                         {{330, 105}, 37, 0.95},
                                         {{105, 340}, 125, 1.08},
                                         {{320, 330}, 250, 0.93}};
-        for (const Laid& l : laid) lay(scene, patch, alpha, l.uv, l.angle_deg, l.scale);
+        // Mirrored about the desk around the part (the median of the cut-out's border), so
+        // that the desk laid with it stays the desk's grey.
+        std::vector<uchar> border;
+        for (int i = 0; i < size; ++i)
+            for (uchar v : {patch.at<uchar>(0, i), patch.at<uchar>(size - 1, i),
+                            patch.at<uchar>(i, 0), patch.at<uchar>(i, size - 1)})
+                border.push_back(v);
+        std::nth_element(border.begin(), border.begin() + border.size() / 2, border.end());
+        cv::Mat mirrored;
+        patch.convertTo(mirrored, CV_8U, -1.0, 2.0 * border[border.size() / 2]);
+        for (size_t i = 0; i < laid.size(); ++i) {
+            const Laid& l = laid[i];
+            lay(scene, other_colour && i % 2 ? mirrored : patch, alpha, l.uv, l.angle_deg, l.scale);
+        }
         std::vector<uchar> jpeg;
         cv::imencode(".jpg", scene, jpeg, {cv::IMWRITE_JPEG_QUALITY, 85});
         scene = cv::imdecode(jpeg, cv::IMREAD_GRAYSCALE);

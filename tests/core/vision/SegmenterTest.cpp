@@ -286,6 +286,12 @@ class SegmenterTest : public QObject {
         QVERIFY(!one.two_sided);
         QCOMPARE(one.polarity, -1);
         QCOMPARE(cv::countNonZero(one.mask & insideOfParts(1)), 0);
+        // Told the parts are the lighter ones (an operator pointed at one), it takes those.
+        const Segmentation light = Segmenter().withPolarity(1).segment(frame);
+        QCOMPARE(light.polarity, 1);
+        QCOMPARE(cv::countNonZero(light.mask & insideOfParts(1)),
+                 cv::countNonZero(insideOfParts(1)));
+        QCOMPARE(cv::countNonZero(light.mask & insideOfParts(0)), 0);
 
         SegmenterSettings settings;
         settings.min_part_area_px = 0.5 * CV_PI * 40 * 40;  // half the smaller disc
@@ -338,6 +344,7 @@ class SegmenterTest : public QObject {
         SegmenterSettings bad;
         bad.expected_polarity = 2;
         QVERIFY_EXCEPTION_THROWN(Segmenter{bad}, std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(segmenter.withPolarity(-2), std::invalid_argument);
     }
 };
 
