@@ -10,6 +10,17 @@
 using namespace visguide;
 
 namespace {
+// `img` (CV_32F grey) with Gaussian noise of `sigma` grey, as 8-bit (saturating).
+cv::Mat noisy8(cv::Mat img, double sigma, unsigned seed) {
+    cv::Mat noise(img.size(), CV_32F);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+    img += noise;
+    cv::Mat out;
+    img.convertTo(out, CV_8U);
+    return out;
+}
+
 // A belt at `belt` grey with a lighting gradient, `parts` (rectangles and discs) at `part`
 // grey, Gaussian noise; the empty belt alone with its own noise when `empty`.
 cv::Mat synthetic(double belt, double part, double gradient, unsigned seed, bool empty = false) {
@@ -28,13 +39,7 @@ cv::Mat synthetic(double belt, double part, double gradient, unsigned seed, bool
         // A part larger than any window around it: 200 x 160 px.
         cv::rectangle(img, cv::Rect(0, 330, 200, 160), p, cv::FILLED);
     }
-    cv::Mat noise(img.size(), CV_32F);
-    cv::RNG rng(seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 1.5);
-    img += noise;
-    cv::Mat out;
-    img.convertTo(out, CV_8U);
-    return out;
+    return noisy8(img, 1.5, seed);
 }
 
 // A belt at 100 grey with a part block at 130 (contrast 0.3) and, along its right edge, one
@@ -47,13 +52,7 @@ cv::Mat edgeStrips(const std::vector<double>& coverages, double sigma, unsigned 
     for (size_t i = 0; i < coverages.size(); ++i)
         img(cv::Range(kStripTop, kStripBottom), cv::Range(kStripX + int(i), kStripX + int(i) + 1))
             .setTo(100 + 30 * coverages[i]);
-    cv::Mat noise(img.size(), CV_32F);
-    cv::RNG rng(seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
-    img += noise;
-    cv::Mat out;
-    img.convertTo(out, CV_8U);
-    return out;
+    return noisy8(img, sigma, seed);
 }
 
 // The share of column `i` of edgeStrips the mask calls part.
@@ -76,13 +75,7 @@ cv::Mat bothPolarities(unsigned seed) {
         cv::circle(img, cv::Point(520, y), r / 3, cv::Scalar(128), cv::FILLED, cv::LINE_AA);
     }
     cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
-    cv::Mat noise(img.size(), CV_32F);
-    cv::RNG rng(seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 2.0);
-    img += noise;
-    cv::Mat out;
-    img.convertTo(out, CV_8U);
-    return out;
+    return noisy8(img, 2.0, seed);
 }
 // Where bothPolarities put the parts' insides (3 px in from every edge) and the belt (3 px out).
 cv::Mat insideOfParts(int polarity_index) {
@@ -124,13 +117,7 @@ cv::Mat darkPartsWithLight(unsigned seed) {
                 static_cast<float>(300 * std::exp(-end * end / (2 * 30 * 30)) +
                                    60 * std::exp(-patch * patch / (2 * 50 * 50)));
         }
-    cv::Mat noise(img.size(), CV_32F);
-    cv::RNG rng(seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 2.0);
-    img += noise;
-    cv::Mat out;
-    img.convertTo(out, CV_8U);  // saturates: the highlight's core clips at 255
-    return out;
+    return noisy8(img, 2.0, seed);  // saturates: the highlight's core clips at 255
 }
 
 std::vector<cv::Rect> windows(const cv::Size& size) {
