@@ -14,12 +14,15 @@ struct BeltModel {
     cv::Size image_size;
     // B = reference_gain * reference when the segmenter has an empty-scene reference (shared,
     // read only), else `background` (full size).
-    cv::Mat reference;            // CV_32F grey
-    double reference_gain = 1;    // k
-    cv::Mat background;           // CV_32F, only without a reference
-    int polarity = 1;             // +1: parts brighter than the belt, -1: darker
-    double threshold = 0;         // on N = pol * (I / B - 1), in N's own units (not normalised)
-    double part_contrast = 0;     // the part level on N (0 for an empty scene)
+    cv::Mat reference;          // CV_32F grey
+    double reference_gain = 1;  // k
+    cv::Mat background;         // CV_32F, only without a reference
+    int polarity = 1;           // +1: parts brighter than the belt, -1: darker
+    double threshold = 0;       // on N = pol * (I / B - 1), in N's own units (not normalised)
+    double part_contrast = 0;   // the part level on N (0 for an empty scene)
+    // The faintest part's level on |N| (a part of another colour, either side), part_contrast
+    // when all stand out as the frame's do.
+    double faintest_contrast = 0;
     double noise_sigma = 0;       // robust sigma of N on the belt
     double background_level = 0;  // mean of B, grey levels
     bool empty_scene = false;     // nothing stands out of the belt: every window's mask is empty

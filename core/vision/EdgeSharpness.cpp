@@ -69,7 +69,7 @@ double weakEdgeSlope(const cv::Mat& grey, const cv::Mat& gx, const cv::Mat& gy,
     return weakest;
 }
 
-EdgeThresholds edgeThresholds(double contrast, double weak_level1_slope) {
+EdgeThresholds edgeThresholds(double contrast, double weak_level1_slope, double faintest) {
     // Sharp edges (the usual case) keep these shares; a step blurred over b full-resolution
     // pixels has a slope of about c / b there and 2c / b at level 1.
     constexpr double kLevelShare = 0.15, kRefineShare = 0.1;
@@ -91,7 +91,8 @@ EdgeThresholds edgeThresholds(double contrast, double weak_level1_slope) {
     }
     EdgeThresholds t;
     t.level1 = static_cast<float>(std::max(3.0, level1));
-    t.other_levels = static_cast<float>(std::max(3.0, kLevelShare * contrast));
+    t.other_levels =
+        static_cast<float>(std::max(3.0, kLevelShare * (faintest > 0 ? faintest : contrast)));
     t.refine = static_cast<float>(std::max(2.0, refine));
     return t;
 }

@@ -30,6 +30,8 @@ struct EdgeThresholds {
 
 // `contrast`: the parts' contrast against the belt (grey levels); `weak_level1_slope`: what
 // weakEdgeSlope measured at level 1 (half resolution), 0 if nothing.
-EdgeThresholds edgeThresholds(double contrast, double weak_level1_slope);
+// `faintest`: the faintest part's contrast (Segmentation::faintest_contrast in grey levels), which
+// the coarse search's levels must see; 0: `contrast`.
+EdgeThresholds edgeThresholds(double contrast, double weak_level1_slope, double faintest = 0);
 
 }  // namespace visguide

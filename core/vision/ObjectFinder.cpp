@@ -424,7 +424,8 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyReg
     const auto ts = Clock::now();
     for (size_t l = static_cast<size_t>(lowest); l < nLevels; ++l) computeSobel(levels[l]);
     const EdgeThresholds edge = edgeThresholds(
-        contrast, weakEdgeSlope(levels[1].grey, levels[1].gx, levels[1].gy, seg.mask));
+        contrast, weakEdgeSlope(levels[1].grey, levels[1].gx, levels[1].gy, seg.mask),
+        seg.faintest_contrast * seg.background_level);
     result.per_level_ms[1] += msSince(ts);
     for (size_t l = static_cast<size_t>(lowest); l < nLevels; ++l) {
         const auto tl = Clock::now();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -270,6 +271,66 @@ double plateauShare(const cv::Mat& region, const cv::Mat& levels) {
     return static_cast<double>(at_least_half) / static_cast<double>(values.size());
 }
 
+// The median of `levels` over a region of the subsample (`region` at `tl` on it).
+double medianLevel(const cv::Mat& region, const cv::Mat& levels) {
+    std::vector<float> values;
+    for (int y = 0; y < region.rows; ++y)
+        for (int x = 0; x < region.cols; ++x)
+            if (region.at<uchar>(y, x)) values.push_back(levels.at<float>(y, x));
+    if (values.empty()) return 0;
+    auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    return *mid;
+}
+
+// Of the connected regions of `candidates` (CV_8U, the subsample) as large as a part, those that
+// look like parts lying on the belt rather than light on one: not mostly clipped, a plateau, and
+// bordered mostly by belt rather than by `stronger` parts. Their median `levels`, where `wanted`
+// (given that level) holds. `candidates` is 0 outside the region of interest.
+std::vector<double> partRegionLevels(const cv::Mat& candidates, const cv::Mat& levels,
+                                     const cv::Mat& stronger, const cv::Mat& grey, double min_area,
+                                     const std::function<bool(double)>& wanted) {
+    std::vector<double> out;
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(candidates, labels, stats, centroids, 8, CV_32S);
+    for (int i = 1; i < n; ++i) {
+        if (stats.at<int>(i, cv::CC_STAT_AREA) < min_area) continue;
+        const int w = std::max(kBorderWidth,
+                               static_cast<int>(std::lround(
+                                   kBorderShare * std::sqrt(stats.at<int>(i, cv::CC_STAT_AREA)))));
+        const cv::Rect box =
+            cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - w, stats.at<int>(i, cv::CC_STAT_TOP) - w,
+                     stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * w,
+                     stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * w) &
+            cv::Rect(0, 0, candidates.cols, candidates.rows);
+        const cv::Mat region = labels(box) == i;
+        const double level = medianLevel(region, levels(box));
+        if (!wanted(level) || mostlyClipped(region, box.tl(), grey)) continue;
+        if (plateauShare(region, levels(box)) < kMinPlateauShare) continue;
+        cv::Mat ring;
+        cv::dilate(region, ring,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * w + 1, 2 * w + 1}));
+        ring &= ~region;
+        const int border = cv::countNonZero(ring);
+        if (border > 0 && cv::countNonZero(ring & stronger(box)) < 0.5 * border)
+            out.push_back(level);
+    }
+    return out;
+}
+
+// `mask` (the subsample) set to 0 outside `roi` (the image's; empty: everywhere inside).
+cv::Mat insideRoi(cv::Mat mask, const cv::Mat& roi) {
+    if (roi.empty()) return mask;
+    cv::Mat inside;
+    cv::resize(roi, inside, mask.size(), 0, 0, cv::INTER_NEAREST);
+    mask.setTo(0, inside == 0);
+    return mask;
+}
+
+// Parts of the other polarity (SegmenterSettings::min_part_area_px): on the 2x2 subsample `grid`
+// of N (belt.polarity's sign), a region where -N passes the other side's threshold that is a
+// part (partRegionLevels), not a highlight on a dark part or a print on a light one.
+// `sample`: N's values inside the region of interest.
 void findOtherSide(const cv::Mat& grey, const std::vector<float>& sample, const cv::Mat& grid,
                    const cv::Mat& roi, double floorT, const SegmenterSettings& settings,
                    BeltModel& belt) {
@@ -289,39 +350,43 @@ void findOtherSide(const cv::Mat& grey, const std::vector<float>& sample, const 
         return;
     const double threshold =
         std::max(floorT, std::min(side.otsu, settings.max_edge_fraction * side.level));
-    cv::Mat other = -grid > threshold, ours = grid > belt.threshold;
-    if (!roi.empty()) {
-        cv::Mat inside;
-        cv::resize(roi, inside, grid.size(), 0, 0, cv::INTER_NEAREST);
-        other.setTo(0, inside == 0);
-    }
-    cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(other, labels, stats, centroids, 8, CV_32S);
-    for (int i = 1; i < n; ++i) {
-        if (stats.at<int>(i, cv::CC_STAT_AREA) < min_area) continue;
-        const int w = std::max(kBorderWidth,
-                               static_cast<int>(std::lround(
-                                   kBorderShare * std::sqrt(stats.at<int>(i, cv::CC_STAT_AREA)))));
-        const cv::Rect box =
-            cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) - w, stats.at<int>(i, cv::CC_STAT_TOP) - w,
-                     stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * w,
-                     stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * w) &
-            cv::Rect(0, 0, grid.cols, grid.rows);
-        const cv::Mat region = labels(box) == i;
-        if (mostlyClipped(region, box.tl(), grey)) continue;
-        if (plateauShare(region, -grid(box)) < kMinPlateauShare) continue;
-        cv::Mat ring;
-        cv::dilate(region, ring,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * w + 1, 2 * w + 1}));
-        ring &= ~region;
-        const int border = cv::countNonZero(ring);
-        if (border > 0 && cv::countNonZero(ring & ours(box)) < 0.5 * border) {
-            belt.two_sided = true;
-            belt.other_threshold = threshold;
-            belt.other_contrast = side.level;
-            return;
-        }
-    }
+    const cv::Mat other = insideRoi(-grid > threshold, roi);
+    if (partRegionLevels(other, -grid, grid > belt.threshold, grey, min_area, [](double) {
+            return true;
+        }).empty())
+        return;
+    belt.two_sided = true;
+    belt.other_threshold = threshold;
+    belt.other_contrast = side.level;
+    belt.faintest_contrast = std::min(belt.faintest_contrast, side.level);
+}
+
+// Parts of this polarity too faint for the frame's threshold (parts of another colour, a light
+// grey part among black ones): a region off the noise floor that is a part (partRegionLevels),
+// at most kMaxFaintShare of the frame's part level, whose level the threshold would cut above
+// max_edge_fraction of its own. The threshold comes down to that fraction of the faintest one's
+// level, the noise floor at least; the part level stays the frame's.
+// A part at most this share of the frame's part level is faint (the frame's threshold, at 30% of
+// that level, would cut at 60% of this part's or more).
+constexpr double kMaxFaintShare = 0.5;
+void findFainterParts(const cv::Mat& grey, const cv::Mat& grid, const cv::Mat& roi, double floorT,
+                      const SegmenterSettings& settings, BeltModel& belt) {
+    const double fraction = settings.max_edge_fraction;
+    if (belt.threshold <= floorT) return;  // at the floor already
+    // Apart from the stronger parts and their edges' blur (a faint part may touch one).
+    cv::Mat stronger;
+    cv::dilate(grid > kMaxFaintShare * belt.part_contrast, stronger,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    const std::vector<double> faint = partRegionLevels(
+        insideRoi((grid > floorT) & ~stronger, roi), grid, stronger, grey,
+        settings.min_part_area_px / 4, [&](double level) {
+            return level < kMaxFaintShare * belt.part_contrast &&
+                   level * fraction < belt.threshold && level >= kMinOtherNoise * floorT;
+        });
+    if (faint.empty()) return;
+    const double faintest = *std::min_element(faint.begin(), faint.end());
+    belt.threshold = std::max(floorT, fraction * faintest);
+    belt.faintest_contrast = std::min(belt.faintest_contrast, faintest);
 }
 }  // namespace
 
@@ -565,13 +630,15 @@ BeltModel Segmenter::fitBeltOnGrey(const cv::Mat& grey, const cv::Mat& roi) cons
     }
     const SideLevel side = otsuLevel<1>(sample, maxV);
     belt.part_contrast = side.level;
+    belt.faintest_contrast = side.level;
     belt.threshold =
         std::max(floorT, std::min(side.otsu, settings_.max_edge_fraction * side.level));
-    if (settings_.min_part_area_px > 0)
-        findOtherSide(
-            grey, sample,
-            cv::Mat(static_cast<int>(grid.size()) / per_row, per_row, CV_32F, grid.data()), roi,
-            floorT, settings_, belt);
+    if (settings_.min_part_area_px > 0) {
+        const cv::Mat subsample(static_cast<int>(grid.size()) / per_row, per_row, CV_32F,
+                                grid.data());
+        findFainterParts(grey, subsample, roi, floorT, settings_, belt);
+        findOtherSide(grey, sample, subsample, roi, floorT, settings_, belt);
+    }
     return belt;
 }
 
@@ -605,6 +672,7 @@ Segmentation Segmenter::segment(const cv::Mat& image, const cv::Mat& roi) const 
     out.noise_sigma = belt.noise_sigma;
     out.background_level = belt.background_level;
     out.part_contrast = belt.part_contrast;
+    out.faintest_contrast = belt.faintest_contrast;
     out.belt_doubtful = belt.belt_doubtful;
     out.belt_doubt = belt.belt_doubt;
     if (!belt.reference.empty())

@@ -60,8 +60,11 @@ struct Segmentation {
     // Parts of both polarities were found (SegmenterSettings::min_part_area_px): the mask holds
     // both, and `normalized` is each side's |I / B - 1| over that side's part level (>= 0).
     bool two_sided = false;
-    double threshold = 0;         // on `normalized`
-    double part_contrast = 0;     // |I / B - 1| typical on parts (the part level)
+    double threshold = 0;      // on `normalized`
+    double part_contrast = 0;  // |I / B - 1| typical on parts (the part level)
+    // The faintest part's |I / B - 1| (a part of another colour, on either side of the belt's
+    // grey): part_contrast when every part stands out as the frame's do.
+    double faintest_contrast = 0;
     double noise_sigma = 0;       // robust sigma of the flattened background
     double background_level = 0;  // mean of B, grey levels
     // The input was probably mostly part (see the header comment): do not take an empty mask,

@@ -1,7 +1,8 @@
 // PickPlanner's decision for one image: a mask the segmenter doubts is no evidence of free belt,
 // so no grip is clear on it (the guard the conveyor's run has had since its one collision), while
 // every grip's location is still reported. The clear-grip test on each instance's window of the
-// frame's mask decides as the test on the whole mask does.
+// frame's mask decides as the test on the whole mask does. A part of another colour (lighter than
+// the belt, or faint) blocks a finger.
 #include <QtTest>
 
 #include "camera/SceneRenderer.h"
@@ -60,19 +61,26 @@ class PickPlannerTest : public QObject {
         }
     }
 
-    // A part lighter than the belt beside a dark one (parts of other colours on a grey belt): its
-    // pixels are part to the clear-grip test, so a grip whose finger would land on it is not
-    // clear. Segmented with one polarity it was belt, and the same grip was clear.
-    void partOfTheOtherPolarity_blocksAFinger() {
+    // A part of another colour beside a dark one on a grey belt -- lighter than the belt, or
+    // darker but faint (a quarter of the contrast): its pixels are part to the clear-grip test, so
+    // a grip whose finger would land on it is not clear. Segmented as before it was belt (one
+    // polarity, one threshold), and the same grip was clear.
+    void partOfAnotherColour_blocksAFinger_data() {
+        QTest::addColumn<double>("grey");
+        QTest::newRow("lighter than the belt") << 175.0;
+        QTest::newRow("darker, faint") << 108.0;
+    }
+    void partOfAnotherColour_blocksAFinger() {
+        QFETCH(double, grey);
         const SampleCell cell = SampleCell::build({"LIG", "COIN"});
         PickSettings settings;
         settings.X_flange_tool = cell.X_flange_tool;
         const std::vector<PartClassRecord> records = {record(cell.taught("LIG"))};
         const PickPlanner planner(cell.calib, records, settings);
         settings.finder.both_polarities = false;
-        const PickPlanner onePolarity(cell.calib, records, settings);
+        const PickPlanner asBefore(cell.calib, records, settings);
         const auto lig = cell.taught("LIG").shape, coin = cell.taught("COIN").shape;
-        int blocked = 0, over = 0;
+        int blocked = 0, over = 0, missed = 0, missed_before = 0;
         for (int k = 0; k < 24; ++k) {  // the light COIN around the LIG, 30 degrees apart
             Scene scene;
             scene.table_z = cell.table_z;
@@ -83,34 +91,43 @@ class PickPlannerTest : public QObject {
                 coin, PlanarPose{450 + r * std::cos(a) - cc.x(), r * std::sin(a) - cc.y(), 0});
             RenderSettings rs = cell.render;
             rs.belt_grey = 128;
-            rs.part_grey_by_id = {{dark, 45}, {light, 175}};  // the fewer outliers
+            rs.part_grey_by_id = {{dark, 45}, {light, grey}};  // the fewer outliers
             const cv::Mat image = SceneRenderer(cell.camera, rs).render(scene);
-            const PickPlan both = planner.plan(image), one = onePolarity.plan(image);
-            QVERIFY(both.segmentation.two_sided);
+            const PickPlan both = planner.plan(image), one = asBefore.plan(image);
+            QCOMPARE(both.segmentation.two_sided, grey > 128);
+            QVERIFY(both.segmentation.faintest_contrast < both.segmentation.part_contrast);
             QVERIFY(!one.segmentation.two_sided);
-            QCOMPARE(both.instances.size(), size_t(1));  // the COIN is no class here
-            QCOMPARE(one.instances.size(), size_t(1));
+            QVERIFY(both.instances.size() <= 1);  // the COIN is no class here
+            QVERIFY(one.instances.size() <= 1);
+            // Laid over the LIG's end (k = 0), the COIN can hide it: a miss, no unsafe grip.
+            if (both.instances.empty()) {
+                ++missed;
+                continue;
+            }
             const auto& gb = both.instances[0].grips;
+            for (const GripPlan& g : gb) {
+                int onOther = 0;
+                for (const FingerClearance& f : g.clearance.fingers) onOther += f.foreground_pixels;
+                if (onOther == 0) continue;
+                ++over;
+                QVERIFY(!g.clear);
+            }
+            if (one.instances.empty()) {  // segmented as before, the LIG itself was lost
+                ++missed_before;
+                continue;
+            }
             const auto& go = one.instances[0].grips;
             QCOMPARE(gb.size(), go.size());
-            for (size_t g = 0; g < gb.size(); ++g) {
-                int onLight = 0;
-                for (const FingerClearance& f : gb[g].clearance.fingers)
-                    onLight += f.foreground_pixels;
-                if (onLight > 0) {
-                    ++over;
-                    QVERIFY(!gb[g].clear);
-                }
-                // The light part is belt to a one-polarity test: the grip was clear there.
-                if (go[g].clear && !gb[g].clear) ++blocked;
-            }
+            // The other part was belt, or its edge too faint, as segmented before: the grip was
+            // clear there.
+            for (size_t g = 0; g < gb.size(); ++g) blocked += go[g].clear && !gb[g].clear ? 1 : 0;
         }
         qInfo(
-            "%d grips with a finger over the light part; %d clear to a one-polarity test and "
-            "refused now",
-            over, blocked);
-        QVERIFY(over > 0);
-        QVERIFY(blocked >= over);
+            "%d grips with a finger over the other part; %d clear as segmented before and "
+            "refused now; the LIG missed %d times (as segmented before: %d)",
+            over, blocked, missed, missed_before);
+        QVERIFY(blocked > 0);
+        QVERIFY2(missed <= 1, qPrintable(QString("the LIG missed %1 times").arg(missed)));
     }
 
     // Parts of three sample classes lying touching and close: each instance's window (cut from the

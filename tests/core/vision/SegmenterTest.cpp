@@ -305,6 +305,35 @@ class SegmenterTest : public QObject {
         }
     }
 
+    // A faint part (a light grey one among black ones, a fifth of their contrast), one touching a
+    // black part: with the classes' area given, both are foreground to the last pixel and the
+    // frame's faintest contrast is theirs; without, their insides are belt.
+    void faintParts_foreground_withTheirContrast() {
+        cv::Mat img(480, 640, CV_32F, cv::Scalar(200));
+        cv::rectangle(img, cv::Rect(40, 40, 160, 90), cv::Scalar(50), cv::FILLED);
+        cv::rectangle(img, cv::Rect(40, 300, 160, 90), cv::Scalar(50), cv::FILLED);
+        cv::rectangle(img, cv::Rect(360, 40, 160, 90), cv::Scalar(170), cv::FILLED);   // alone
+        cv::rectangle(img, cv::Rect(200, 300, 160, 90), cv::Scalar(170), cv::FILLED);  // touching
+        cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+        const cv::Mat frame = noisy8(img, 2.0, 9);
+        cv::Mat faint(frame.size(), CV_8U, cv::Scalar(0));
+        cv::rectangle(faint, cv::Rect(363, 43, 154, 84), cv::Scalar(255), cv::FILLED);
+        cv::rectangle(faint, cv::Rect(203, 303, 154, 84), cv::Scalar(255), cv::FILLED);
+
+        const Segmentation one = Segmenter().segment(frame);
+        QVERIFY(cv::countNonZero(one.mask & faint) < cv::countNonZero(faint) / 2);
+        QCOMPARE(one.faintest_contrast, one.part_contrast);
+        SegmenterSettings settings;
+        settings.min_part_area_px = 0.5 * 160 * 90;
+        const Segmentation seg = Segmenter(settings).segment(frame);
+        QCOMPARE(cv::countNonZero(seg.mask & faint), cv::countNonZero(faint));
+        QVERIFY(!seg.two_sided);
+        QVERIFY2(std::abs(seg.faintest_contrast - 0.15) < 0.02,
+                 qPrintable(QString::number(seg.faintest_contrast)));
+        QVERIFY2(std::abs(seg.part_contrast - 0.75) < 0.02,
+                 qPrintable(QString::number(seg.part_contrast)));
+    }
+
     // What is lighter than the belt on a frame of dark parts but is no part -- a soft highlight
     // over a part's end (clipped at its core, open to the belt), a light print inside a part, a
     // soft patch of light on the belt -- leaves the frame one-sided.

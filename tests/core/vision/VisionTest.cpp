@@ -159,7 +159,8 @@ class VisionTest : public QObject {
     void find_touchingScenes_targetsMet();
     void find_harderScenes_targetsMet();
     void find_distractorsAndTexture_giveNoInstance();
-    void find_partsOfBothPolarities_allFoundAsAccurately();
+    void find_partsOfOtherColours_allFoundAsAccurately_data();
+    void find_partsOfOtherColours_allFoundAsAccurately();
     void find_coveredAndPartlyOutOfView_found();
     void find_glareOpenToAClippedBelt_partFoundShorterStripNot_data();
     void find_glareOpenToAClippedBelt_partFoundShorterStripNot();
@@ -486,38 +487,48 @@ void VisionTest::find_distractorsAndTexture_giveNoInstance() {
     QCOMPARE(static_cast<int>(empty.instances.size()), 0);
 }
 
-// Parts of other colours on a grey belt: half of them darker than the belt (as the classes were
-// trained), half lighter, in one frame. Every part is found, none falsely, with the accuracy of
-// one-colour scenes; the lighter ones were belt to a segmentation of one polarity.
-void VisionTest::find_partsOfBothPolarities_allFoundAsAccurately() {
+// Parts of other colours, every other part in one frame: on a grey belt, lighter than it where the
+// classes were trained darker; on a light belt, a light grey, a quarter of the others' contrast.
+// Every part is found, none falsely, with the accuracy of one-colour scenes; the others were
+// belt to a segmentation of one polarity, or below its threshold.
+void VisionTest::find_partsOfOtherColours_allFoundAsAccurately_data() {
+    QTest::addColumn<double>("belt");
+    QTest::addColumn<double>("part");
+    QTest::addColumn<double>("other");
+    QTest::newRow("lighter than the belt") << 128.0 << 45.0 << 215.0;
+    QTest::newRow("faint, a quarter of the contrast") << 200.0 << 60.0 << 165.0;
+}
+
+void VisionTest::find_partsOfOtherColours_allFoundAsAccurately() {
+    QFETCH(double, belt);
+    QFETCH(double, part);
+    QFETCH(double, other);
     Trained& T = trained();
     SceneMaker maker(T.cam);
     Score sc;
-    int lighter = 0;
+    int others = 0;
     for (int s = 0; s < 4; ++s) {
         std::mt19937 rng(static_cast<unsigned>(5200 + s));
         std::vector<PlacedTruth> placed;
         const Scene scene = maker.make(rng, SceneSpec{}, placed);
         RenderSettings rs = lit(0.9 + 0.1 * s);
-        rs.belt_grey = 128;
+        rs.belt_grey = belt;
         rs.seed = static_cast<std::uint64_t>(5300 + s);
         for (size_t i = 0; i < scene.parts.size(); ++i)
             if (i % 2 == 1) {
-                rs.part_grey_by_id[scene.parts[i].id] = 215;
-                ++lighter;
+                rs.part_grey_by_id[scene.parts[i].id] = other;
+                ++others;
             } else {
-                rs.part_grey_by_id[scene.parts[i].id] = 45;
+                rs.part_grey_by_id[scene.parts[i].id] = part;
             }
         const RenderResult rr = SceneRenderer(T.cam, rs).renderWithTruth(scene);
         evaluate(scene, rr, placed, T.finder.find(rr.image), sc);
     }
     for (const auto& m : sc.misses) qWarning("missed %s", m.c_str());
     const double rmsPos = std::sqrt(sc.se_pos / sc.n), rmsAng = std::sqrt(sc.se_ang / sc.n);
-    qInfo(
-        "both polarities: %d of %d found (%d lighter than the belt), %d false, pos RMS %.4f px, "
-        "angle RMS %.4f deg",
-        sc.hits, sc.truths, lighter, sc.wrong, rmsPos, rmsAng);
-    QVERIFY(lighter >= 12);
+    qInfo("%d of %d found (%d of the other colour), %d false, pos RMS %.4f px, angle RMS %.4f deg",
+          sc.hits, sc.truths, others, sc.wrong, rmsPos, rmsAng);
+    QVERIFY(others >= 12);
     QCOMPARE(sc.hits, sc.truths);
     QCOMPARE(sc.wrong, 0);
     QVERIFY2(rmsPos <= 0.05, qPrintable(QString("position RMS %1 px").arg(rmsPos)));
