@@ -362,6 +362,32 @@ class ChainLocateTest : public QObject {
         QCOMPARE(found[0], 3);
         QCOMPARE(found[1], 3);
         QCOMPARE(int(doc["instances"].size()), 6);
+
+        // Trained on the light TE (index 1) and on the dark one (index 4): one of them stands out
+        // of the belt the other way than most of the frame; the operator pointed at it, so it is
+        // trained as what it is, and each model finds both TEs.
+        for (int index : {1, 4}) {
+            const json& te = truth["parts"][index];
+            QCOMPARE(te["shape"].get<std::string>(), std::string("TE"));
+            const QString db = dir_.filePath(QString("te_%1.db").arg(index));
+            const QString at =
+                QString("%1,%2").arg(te["u"].get<double>()).arg(te["v"].get<double>());
+            const QStringList t{"train", "--db",    db,   "--name", "TE2", "--image",
+                                image,   "--calib", cal_, "--at",   at};
+            VG_OK(r, t);
+            const QStringList l{"locate", "--json", "--db", db, "--calib", cal_, "--image", image};
+            VG_OK(r, l);
+            const json again = json::parse(r.out.toStdString(), nullptr, false);
+            int tes = 0;
+            for (const json& part : truth["parts"]) {
+                if (part["shape"] != "TE") continue;
+                for (const json& i : again["instances"])
+                    if (std::hypot(i["u"].get<double>() - part["u"].get<double>(),
+                                   i["v"].get<double>() - part["v"].get<double>()) < 1.0)
+                        ++tes;
+            }
+            QVERIFY2(tes == 2 && again["instances"].size() == 2, again.dump().c_str());
+        }
     }
 
     void locate_clippedBelt_isReportedAndWarned() {
