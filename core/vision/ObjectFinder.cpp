@@ -666,8 +666,9 @@ FindResult ObjectFinder::find(const cv::Mat& image, const cv::Mat& roi, EmptyReg
         const ShapeModel& M = *fd.model;
         inst.model = M.name();
         inst.score = std::min(1.0, fd.pose.score);
-        inst.u = fd.pose.u;
-        inst.v = fd.pose.v;
+        const cv::Point2d at = M.reportedAt(fd.pose.u, fd.pose.v, fd.pose.theta, fd.pose.s);
+        inst.u = at.x;
+        inst.v = at.y;
         inst.angle_deg =
             M.isRound() ? 0.0 : wrapAngle(fd.pose.theta * 180 / CV_PI, M.angleModulusDeg());
         inst.scale = fd.pose.s;

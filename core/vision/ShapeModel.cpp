@@ -154,6 +154,42 @@ cv::Mat silhouetteOf(const cv::Mat& blob, double area) {
     return out;
 }
 
+// A part whose outline is nearly a circle (a sweet, a disc with a flat) gives the fit its angle
+// only weakly, and the fitted pose of its C turns with whatever angle the fit settles on; C lies
+// off the circle's centre (a shadow or a highlight in the silhouette), so the reported position
+// moved with the turn (up to twice the offset: 1.8 px on smarties.png, C 0.84 px off). The centre
+// of the circle fitted to such an outline (least squares on the silhouette's outer contour, RMS
+// distance within kNearCircle of the radius) is reported instead; it does not move with the turn.
+constexpr double kNearCircle = 0.04;
+std::optional<cv::Point2d> nearCircleCentre(const cv::Mat& silhouette) {
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(silhouette.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    if (contours.size() != 1 || contours[0].size() < 16) return std::nullopt;
+    const std::vector<cv::Point>& c = contours[0];
+    const int n = static_cast<int>(c.size());
+    cv::Mat A(n, 3, CV_64F), b(n, 1, CV_64F);
+    for (int i = 0; i < n; ++i) {
+        const double x = c[static_cast<size_t>(i)].x, y = c[static_cast<size_t>(i)].y;
+        A.at<double>(i, 0) = x;
+        A.at<double>(i, 1) = y;
+        A.at<double>(i, 2) = 1;
+        b.at<double>(i) = -(x * x + y * y);
+    }
+    cv::Mat p;
+    if (!cv::solve(A, b, p, cv::DECOMP_SVD)) return std::nullopt;
+    const double cx = -p.at<double>(0) / 2, cy = -p.at<double>(1) / 2;
+    const double r2 = cx * cx + cy * cy - p.at<double>(2);
+    if (!(r2 > 0)) return std::nullopt;
+    const double r = std::sqrt(r2);
+    double sq = 0;
+    for (const cv::Point& q : c) {
+        const double d = std::hypot(q.x - cx, q.y - cy) - r;
+        sq += d * d;
+    }
+    if (std::sqrt(sq / n) > kNearCircle * r) return std::nullopt;
+    return cv::Point2d(cx, cy);
+}
+
 // |I / B - 1| typical of the blob's own material: the median of the flattened image over the
 // blob shrunk by 2 px (its rim is partly covered).
 double ownPartContrast(const Segmentation& seg, const cv::Mat& labels, const Blob& blob) {
@@ -277,6 +313,11 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
     }
     if (angle > 180) angle -= 360;
     m.trained_angle_deg_ = angle;
+    if (const std::optional<cv::Point2d> centre = nearCircleCentre(own)) {
+        const double dx = centre->x - C.x, dy = centre->y - C.y;
+        const double ca0 = std::cos(angle * CV_PI / 180), sa0 = std::sin(angle * CV_PI / 180);
+        m.reported_origin_ = {ca0 * dx + sa0 * dy, -sa0 * dx + ca0 * dy};
+    }
     const double ca = std::cos(angle * CV_PI / 180), sa = std::sin(angle * CV_PI / 180);
     auto toModel = [&](cv::Point2f p) {
         const double dx = p.x - C.x, dy = p.y - C.y;
@@ -377,6 +418,16 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
     return m;
 }
 
+cv::Point2d ShapeModel::reportedAt(double u, double v, double theta, double scale) const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    const cv::Point2d& o = reported_origin_;
+    return {u + scale * (c * o.x - s * o.y), v + scale * (s * o.x + c * o.y)};
+}
+
+cv::Point2d ShapeModel::trainedOrigin() const {
+    return reportedAt(trained_uv_C_.x, trained_uv_C_.y, trained_angle_deg_ * CV_PI / 180, 1);
+}
+
 std::string ShapeModel::toJson() const {
     nlohmann::json j;
     j["format"] = "visguide.shape_model";
@@ -390,6 +441,7 @@ std::string ShapeModel::toJson() const {
     j["part_contrast"] = part_contrast_;
     j["trained_origin"] = {trained_uv_C_.x, trained_uv_C_.y};
     j["trained_angle_deg"] = trained_angle_deg_;
+    j["reported_origin"] = {reported_origin_.x, reported_origin_.y};
     nlohmann::json levels = nlohmann::json::array();
     for (const auto& l : levels_) {
         std::vector<float> flat;
@@ -510,6 +562,15 @@ ShapeModel ShapeModel::fromJson(const std::string& text) {
         badModel("\"trained_origin\" has " + std::to_string(o.size()) + " numbers, expected 2");
     m.trained_uv_C_ = {o[0], o[1]};
     m.trained_angle_deg_ = finiteIn(need("trained_angle_deg"), "trained_angle_deg", -360, 360);
+    // Optional: models written before it was stored report C.
+    if (j.contains("reported_origin")) {
+        const std::vector<double> ro =
+            finiteNumbers(j.at("reported_origin"), "\"reported_origin\"", r, 2);
+        if (ro.size() != 2)
+            badModel("\"reported_origin\" has " + std::to_string(ro.size()) +
+                     " numbers, expected 2");
+        m.reported_origin_ = {ro[0], ro[1]};
+    }
 
     const nlohmann::json& levels = need("levels");
     if (!levels.is_array())

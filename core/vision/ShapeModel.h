@@ -79,8 +79,16 @@ class ShapeModel {
     // The bright side's grey level over the dark side's across the part's edges (the same on
     // its outline and its holes), or 0 when unknown.
     double brightOverDark() const;
-    // The model frame in the training image: uv_C and the MIA angle (deg, +u towards +v).
-    cv::Point2d trainedOrigin() const { return trained_uv_C_; }
+    // Where a found instance is reported (its frame's origin), in model coordinates (px, the
+    // model frame at C): C itself, or for a part whose outline is nearly a circle the circle's
+    // centre (see ShapeModel.cpp, nearCircleCentre). The fit's frame stays at C.
+    cv::Point2d reportedOrigin() const { return reported_origin_; }
+    // An instance's reported frame in the image from the fitted pose of C (u, v, angle in rad,
+    // scale): its origin and, unchanged, its angle.
+    cv::Point2d reportedAt(double u, double v, double theta, double scale) const;
+    // The reported frame in the training image: its origin (uv_C, or the circle's centre) and the
+    // MIA angle (deg, +u towards +v).
+    cv::Point2d trainedOrigin() const;
     double trainedAngleDeg() const { return trained_angle_deg_; }
 
   private:
@@ -92,6 +100,7 @@ class ShapeModel {
     double part_contrast_ = 0;
     cv::Point2d trained_uv_C_;
     double trained_angle_deg_ = 0;
+    cv::Point2d reported_origin_{0, 0};
     std::vector<ShapeModelLevel> levels_;
     std::vector<cv::Point2f> interior_, holes_;
 };

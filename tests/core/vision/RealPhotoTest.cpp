@@ -85,6 +85,7 @@ struct SweetMatch {
     int whole = 0, whole_found = 0;  // sweets of the truth not cut by the border
     int false_reports = 0;           // reports near no sweet of the truth, whole or cut
     double worst_px = 0;             // of the whole sweets found
+    int within_half_px = 0;          // of the whole sweets found, those within 0.5 px
 };
 
 // Reports on smarties.png seen through the homography H (identity: the photograph as it is)
@@ -115,6 +116,7 @@ SweetMatch matchSweets(const std::vector<Instance>& found, const cv::Matx33d& H)
         }
         ++m.whole_found;
         m.worst_px = std::max(m.worst_px, best_d);
+        m.within_half_px += best_d <= 0.5 ? 1 : 0;
     }
     for (bool u : used) m.false_reports += u ? 0 : 1;
     return m;
@@ -237,15 +239,18 @@ class RealPhotoTest : public QObject {
         finder.addModel(ShapeModel::train("SWEET", image, Segmenter(), at(268, 117)));
         const SweetMatch m = matchSweets(finder.find(image).instances, cv::Matx33d::eye());
         qInfo(
-            "smarties: %d of %d whole sweets found, %d false, worst position %.2f px (the truth "
-            "is the colour outline; the grey silhouette includes the soft shadow)",
-            m.whole_found, m.whole, m.false_reports, m.worst_px);
+            "smarties: %d of %d whole sweets found, %d false, %d within 0.5 px, worst position "
+            "%.2f px (the truth is the colour outline; the grey silhouette includes the soft "
+            "shadow)",
+            m.whole_found, m.whole, m.false_reports, m.within_half_px, m.worst_px);
         QCOMPARE(m.false_reports, 0);
         // 8 of 10 before the stretch: a brown sweet touching a red one, and a red one whose
         // shadow doubles its outline on one side, scored 0.62-0.64 against 0.65 as similarities.
-        // Positions up to 2.6 px off the colour outline, towards the shadow (README).
+        // Positions were up to 1.8 px off the colour outline, towards the shadow, before the
+        // sweet (its outline nearly a circle) was reported at its outline's centre (README).
         QCOMPARE(m.whole_found, m.whole);
-        QVERIFY(m.worst_px < 3.0);
+        QVERIFY2(m.worst_px < 1.5, qPrintable(QString::number(m.worst_px)));
+        QVERIFY2(m.within_half_px >= 7, qPrintable(QString::number(m.within_half_px)));
     }
 
     // The smarties photographed by a tilted camera (a keystone: the top of the view 5% or 10%

@@ -50,6 +50,42 @@ class ShapeModelJsonTest : public QObject {
         QCOMPARE(finder.find(plateImage()).instances.size(), std::size_t(1));
     }
 
+    // A part whose outline is a circle (a disc with an off-centre hole: its C lies 1.1 px off the
+    // outline's centre) is reported at the circle's centre, in its training image and turned
+    // anywhere; the reported origin round-trips. A model written before it was stored reports C.
+    void nearRoundPart_reportedAtItsOutlinesCentre() {
+        auto disc = [](cv::Point2d centre, double deg) {
+            cv::Mat img(480, 640, CV_8U, cv::Scalar(200));
+            const double a0 = deg * CV_PI / 180;
+            cv::circle(img, cv::Point(cvRound(16 * centre.x), cvRound(16 * centre.y)), 16 * 80,
+                       cv::Scalar(60), cv::FILLED, cv::LINE_AA, 4);
+            const cv::Point2d hole(centre.x - 35 * std::cos(a0), centre.y - 35 * std::sin(a0));
+            cv::circle(img, cv::Point(cvRound(16 * hole.x), cvRound(16 * hole.y)), 16 * 14,
+                       cv::Scalar(200), cv::FILLED, cv::LINE_AA, 4);
+            cv::GaussianBlur(img, img, cv::Size(0, 0), 0.8);
+            return img;
+        };
+        const ShapeModel m = ShapeModel::train("DISC", disc({320.3, 240.6}, 0));
+        QVERIFY(m.reportedOrigin().x != 0 || m.reportedOrigin().y != 0);
+        QVERIFY2(std::hypot(m.trainedOrigin().x - 320.3, m.trainedOrigin().y - 240.6) < 0.5,
+                 qPrintable(QString("%1 %2").arg(m.trainedOrigin().x).arg(m.trainedOrigin().y)));
+        const ShapeModel back = ShapeModel::fromJson(m.toJson());
+        QCOMPARE(back.reportedOrigin().x, m.reportedOrigin().x);
+        QCOMPARE(back.reportedOrigin().y, m.reportedOrigin().y);
+        ObjectFinder finder;
+        finder.addModel(back);
+        for (double deg : {0.0, 37.0, 161.0}) {
+            const cv::Point2d centre(300.7 + deg / 10, 250.2);
+            const FindResult r = finder.find(disc(centre, deg));
+            QCOMPARE(r.instances.size(), std::size_t(1));
+            const double off = std::hypot(r.instances[0].u - centre.x, r.instances[0].v - centre.y);
+            QVERIFY2(off < 0.5, qPrintable(QString("turned %1: %2 px off").arg(deg).arg(off)));
+        }
+        json old = json::parse(m.toJson());
+        old.erase("reported_origin");
+        QCOMPARE(ShapeModel::fromJson(old.dump()).reportedOrigin(), cv::Point2d(0, 0));
+    }
+
     void craftedModel_isRefused_issue12_data() {
         QTest::addColumn<std::function<void(json&)>>("edit");
         QTest::addColumn<QString>("fragment");
@@ -109,6 +145,12 @@ class ShapeModelJsonTest : public QObject {
         QTest::newRow("origin with three numbers") << F([](json& j) {
             j["trained_origin"] = {1, 2, 3};
         }) << "\"trained_origin\" has 3";
+        QTest::newRow("reported origin beyond the radius") << F([](json& j) {
+            j["reported_origin"] = {0, 2 * j["radius_px"].get<double>()};
+        }) << "\"reported_origin\"[1]";
+        QTest::newRow("reported origin as text")
+            << F([](json& j) { j["reported_origin"] = "centre"; })
+            << "\"reported_origin\" is not an array";
         QTest::newRow("empty object")
             << F([](json& j) { j = json::object(); }) << "missing field \"format\"";
         QTest::newRow("an array") << F([](json& j) {
