@@ -255,13 +255,18 @@ bool mostlyClipped(const cv::Mat& region, const cv::Point& tl, const cv::Mat& gr
     return 2 * clipped > inside;
 }
 
-// Of a region's pixels, the share at half its high level (the 90th percentile of `levels`) or
-// more: a part is a plateau ending at its sharp edge, a highlight's light fades over its width.
-double plateauShare(const cv::Mat& region, const cv::Mat& levels) {
+// The values of `levels` over a region (`region`, 255 inside, of the same size).
+std::vector<float> regionValues(const cv::Mat& region, const cv::Mat& levels) {
     std::vector<float> values;
     for (int y = 0; y < region.rows; ++y)
         for (int x = 0; x < region.cols; ++x)
             if (region.at<uchar>(y, x)) values.push_back(levels.at<float>(y, x));
+    return values;
+}
+
+// The share of a region's `values` at half its high level (their 90th percentile) or more: a
+// part is a plateau ending at its sharp edge, a highlight's light fades over its width.
+double plateauShare(std::vector<float> values) {
     if (values.empty()) return 0;
     auto high = values.begin() + static_cast<std::ptrdiff_t>(values.size() * 9 / 10);
     std::nth_element(values.begin(), high, values.end());
@@ -271,12 +276,8 @@ double plateauShare(const cv::Mat& region, const cv::Mat& levels) {
     return static_cast<double>(at_least_half) / static_cast<double>(values.size());
 }
 
-// The median of `levels` over a region of the subsample (`region` at `tl` on it).
-double medianLevel(const cv::Mat& region, const cv::Mat& levels) {
-    std::vector<float> values;
-    for (int y = 0; y < region.rows; ++y)
-        for (int x = 0; x < region.cols; ++x)
-            if (region.at<uchar>(y, x)) values.push_back(levels.at<float>(y, x));
+// The median of a region's `values`.
+double medianLevel(std::vector<float> values) {
     if (values.empty()) return 0;
     auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), mid, values.end());
@@ -304,9 +305,10 @@ std::vector<double> partRegionLevels(const cv::Mat& candidates, const cv::Mat& l
                      stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * w) &
             cv::Rect(0, 0, candidates.cols, candidates.rows);
         const cv::Mat region = labels(box) == i;
-        const double level = medianLevel(region, levels(box));
+        const std::vector<float> values = regionValues(region, levels(box));
+        const double level = medianLevel(values);
         if (!wanted(level) || mostlyClipped(region, box.tl(), grey)) continue;
-        if (plateauShare(region, levels(box)) < kMinPlateauShare) continue;
+        if (plateauShare(values) < kMinPlateauShare) continue;
         cv::Mat ring;
         cv::dilate(region, ring,
                    cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * w + 1, 2 * w + 1}));
