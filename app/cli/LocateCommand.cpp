@@ -114,6 +114,15 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
     const bool json = args.has("--json");
     int failed = 0;
     cv::Mat roi_mask;  // made again only when the image size changes
+    // A failure in its place: one line on stderr, and the error as the frame's document.
+    auto reportFailure = [&](const std::string& label, long frame, const std::string& what) {
+        ++failed;
+        std::cerr << "visguide locate: "
+                  << (what.find(label) == std::string::npos ? label + ": " : "") << what << "\n";
+        if (json)
+            std::cout << nlohmann::json{{"image", label}, {"frame", frame}, {"error", what}}.dump()
+                      << std::endl;
+    };
     for (long frame = 0; source.hasNext() && (max_frames < 0 || frame < max_frames); ++frame) {
         cv::Mat raw, image;
         std::string label;
@@ -125,23 +134,18 @@ int locateMany(const CommandLine& args, ImageSource& source, long max_frames,
                 roi_mask = regionOfInterestMask(roi, image);
         } catch (const std::exception& e) {
             if (label.empty()) label = source.lastLabel();
-            ++failed;
-            const std::string what = e.what();
-            std::cerr << "visguide locate: "
-                      << (what.find(label) == std::string::npos ? label + ": " : "") << what
-                      << "\n";
-            if (json)
-                std::cout << nlohmann::json{{"image", label}, {"frame", frame}, {"error", e.what()}}
-                                 .dump()
-                          << std::endl;
+            reportFailure(label, frame, e.what());
             if (dynamic_cast<const VideoSourceError*>(&e)) break;  // the stream ended
             continue;
         }
         PickPlan plan;
         try {
             plan = planner.plan(image, roi_mask);
-        } catch (const std::invalid_argument& e) {  // a region too small to fit the belt in
-            throw UsageError(label + ": " + e.what());
+        } catch (const std::invalid_argument& e) {
+            // This image cannot be located (too small, or the region leaves too little of it to
+            // fit the belt in): reported in its place, as a file that does not decode is.
+            reportFailure(label, frame, e.what());
+            continue;
         }
         warnWhenBeltClipped(plan, label);
         toSourcePixels(plan, calibrated);

@@ -117,6 +117,34 @@ cv::Mat tableOfClass(const cv::Mat& small, const cv::Mat& cls) {
     return table;
 }
 
+// The two thresholds that split `small`'s grey levels into three classes with the largest
+// between-class variance (Otsu's rule for three classes): a mid-grey belt between darker parts
+// and brighter surroundings (or the reverse), which two classes put together with one of them.
+std::pair<int, int> threeClassThresholds(const cv::Mat& small) {
+    std::vector<double> count(257, 0), sum(257, 0);  // prefix sums over grey 0..255
+    for (int y = 0; y < small.rows; ++y)
+        for (int x = 0; x < small.cols; ++x) count[small.at<uchar>(y, x) + 1] += 1;
+    for (int g = 1; g <= 256; ++g) {
+        sum[g] = sum[g - 1] + (g - 1) * count[g];
+        count[g] += count[g - 1];
+    }
+    auto term = [&](int from, int to) {  // grey levels [from, to): n * mean^2
+        const double n = count[to] - count[from];
+        return n > 0 ? std::pow(sum[to] - sum[from], 2) / n : 0.0;
+    };
+    double best = -1;
+    std::pair<int, int> out{85, 170};
+    for (int t1 = 1; t1 < 255; ++t1)
+        for (int t2 = t1 + 1; t2 < 256; ++t2) {
+            const double v = term(0, t1) + term(t1, t2) + term(t2, 256);
+            if (v > best) {
+                best = v;
+                out = {t1, t2};
+            }
+        }
+    return out;
+}
+
 }  // namespace
 
 cv::Mat findBeltRegion(const cv::Mat& grey) {
@@ -127,9 +155,11 @@ cv::Mat findBeltRegion(const cv::Mat& grey) {
                cv::INTER_AREA);
     cv::Mat bright;
     cv::threshold(small, bright, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    const std::pair<int, int> t = threeClassThresholds(small);
+    const cv::Mat middle = (small >= t.first) & (small < t.second);
     cv::Mat best;
     int best_cover = 0;
-    for (const cv::Mat& cls : {bright, cv::Mat(bright == 0)}) {
+    for (const cv::Mat& cls : {bright, cv::Mat(bright == 0), middle}) {
         const cv::Mat table = tableOfClass(small, cls);
         if (!table.empty() && cv::countNonZero(table) > best_cover) {
             best_cover = cv::countNonZero(table);

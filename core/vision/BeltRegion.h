@@ -11,7 +11,9 @@ namespace visguide {
 
 // The belt or table of `grey` (CV_8U, any size): a mask of the image's size (CV_8U, 255 inside),
 // or an empty Mat when the belt fills the view (nothing to exclude). Found on the image reduced
-// 8x: one grey class (Otsu) forms one connected region with the parts lying on it as holes (at
+// 8x: one grey class (either of Otsu's two, or the middle one of three: a mid-grey belt between
+// darker parts and brighter surroundings, or the reverse) forms one connected region with the
+// parts lying on it as holes (at
 // least 2% of it) that covers 20-85% of the view, is convex (95% of its hull), is surrounded by
 // the other class along at least a quarter of the image border, and differs from it by at least
 // 30% of its grey, with a step of at least half that difference along three quarters of its edge
@@ -19,8 +21,9 @@ namespace visguide {
 // table's frame). A lighting gradient or vignetting does not qualify (no step at the edge, even
 // where parts lie along the line where it crosses the threshold), nor do parts on a belt that
 // fills the view (the belt is then more than 85%), nor one large part alone (no holes); of the
-// 124 images in opencv-doc's and python3-skimage's data, 2 qualify: pca_test1's light table and
-// a logo on a contrasting ground.
+// 119 images in opencv-doc's and python3-skimage's data that are large enough to locate in, 4
+// qualify: pca_test1's light table, a logo on a contrasting ground, and (through the middle
+// class) skimage's phantom and retina, each a bright disc with things in it on black.
 cv::Mat findBeltRegion(const cv::Mat& grey);
 
 // `roi` when it is set (non-empty), else findBeltRegion(grey): the one rule for which region an

@@ -273,6 +273,23 @@ class ChainLocateTest : public QObject {
         QVERIFY(r.errLine().contains("b_bad.png"));
         std::vector<json> docs = lines(r);
         QCOMPARE(int(docs.size()), 3);
+        {
+            // An image that decodes but is too small to locate in is reported in its place too
+            // (the run used to stop there).
+            const QString tiny = dir_.filePath("tiny.png");
+            QVERIFY(cv::imwrite(tiny.toStdString(), cv::Mat(10, 10, CV_8U, cv::Scalar(128))));
+            const QStringList t = common + QStringList{"--images", tiny + "," + a};
+            const CliRun rt = vg(t);
+            QVERIFY2(rt.code == 2, qPrintable(describe(rt, t)));
+            QCOMPARE(rt.errLines(), 1);
+            QVERIFY2(rt.errLine().contains("tiny.png") && rt.errLine().contains("too small"),
+                     qPrintable(rt.errLine()));
+            const std::vector<json> two = lines(rt);
+            QCOMPARE(int(two.size()), 2);
+            QVERIFY(two[0].contains("error") && !two[0].contains("instances"));
+            const QString same = sameAs(two[1], single_a, 1e-3);
+            QVERIFY2(same.isEmpty(), qPrintable(same));
+        }
         QCOMPARE(docs[0]["image"].get<std::string>(), a.toStdString());
         QCOMPARE(docs[0]["frame"].get<int>(), 0);
         QString why = sameAs(docs[0], single_a, 1e-3);

@@ -65,6 +65,55 @@ class BeltRegionTest : public QObject {
         QCOMPARE(cv::countNonZero(region(inner)), inner.area());  // and all of it, but its edge
     }
 
+    // A belt crossing the view (rows 140-360 of 480) with what lies beyond it above and below:
+    // brighter than the belt (light rails, a lit floor) with darker parts on it, or darker with
+    // lighter parts. Two grey classes put the belt with the parts or with the surroundings; the
+    // middle one of three is the belt. It is the region, and a part trained on a belt alone is
+    // found on it three times (none before: the belt model took the surroundings for the belt).
+    void beltAcrossTheView_surroundingsBeyondIt_data() {
+        QTest::addColumn<double>("beyond");
+        QTest::addColumn<double>("part");
+        QTest::newRow("lighter beyond, darker parts") << 235.0 << 50.0;
+        QTest::newRow("darker beyond, lighter parts") << 20.0 << 235.0;
+    }
+    void beltAcrossTheView_surroundingsBeyondIt() {
+        QFETCH(double, beyond);
+        QFETCH(double, part);
+        auto plate = [&](cv::Mat& img, cv::Point2d c, double deg) {
+            const cv::RotatedRect r(cv::Point2f(float(c.x), float(c.y)), cv::Size2f(120, 46),
+                                    float(deg));
+            cv::Point2f v[4];
+            r.points(v);
+            std::vector<cv::Point> poly;
+            for (const cv::Point2f& p : v) poly.push_back(cv::Point(cvRound(p.x), cvRound(p.y)));
+            cv::fillConvexPoly(img, poly, cv::Scalar(part), cv::LINE_AA);
+            const cv::Point2d hole(c.x + 35 * std::cos(deg * CV_PI / 180),
+                                   c.y + 35 * std::sin(deg * CV_PI / 180));
+            cv::circle(img, cv::Point(cvRound(hole.x), cvRound(hole.y)), 9, cv::Scalar(150),
+                       cv::FILLED, cv::LINE_AA);
+        };
+        cv::Mat one = belt(150, 0, 0);
+        plate(one, {320, 240}, 10);
+        const ShapeModel m =
+            ShapeModel::train("PLATE", withNoise(one, 2, 5), Segmenter(), TrainingSelection{});
+        cv::Mat img = belt(150, 0, 0);
+        img(cv::Rect(0, 0, 640, 140)).setTo(beyond);
+        img(cv::Rect(0, 360, 640, 120)).setTo(beyond);
+        plate(img, {150, 240}, 30);
+        plate(img, {450, 250}, -20);
+        plate(img, {300, 265}, 170);
+        const cv::Mat grey = withNoise(img, 2, 6);
+        const cv::Mat region = findBeltRegion(grey);
+        QVERIFY2(!region.empty(), "the belt was not found");
+        QCOMPARE(cv::countNonZero(region(cv::Rect(0, 0, 640, 140))), 0);
+        QCOMPARE(cv::countNonZero(region(cv::Rect(0, 360, 640, 120))), 0);
+        QVERIFY(cv::countNonZero(region(cv::Rect(16, 156, 608, 188))) == 608 * 188);
+        ObjectFinder finder;
+        finder.addModel(m);
+        const FindResult r = finder.find(grey);
+        QCOMPARE(r.instances.size(), std::size_t(3));
+    }
+
     void beltFillingTheView_data() {
         QTest::addColumn<double>("gradient");
         QTest::addColumn<double>("vignetting");
