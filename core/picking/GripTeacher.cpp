@@ -69,7 +69,11 @@ TaughtGrip teachGrip(const cv::Mat& image, const cv::Mat& roi, const Calibration
     out.instance = *inst;
     const Eigen::Vector2d uv_inst(inst->u, inst->v);
     const double theta_teach = calib.pixelAngleToVisDeg(uv_inst, inst->angle_deg);
-    const Eigen::Vector2d p_vis_C = calib.pixelToVis({part->uv_C.x, part->uv_C.y});
+    // The blob's C, moved as the model reports its instances (a near-round part at its
+    // outline's centre, ShapeModel::reportedOrigin): the point run time places vis.loc at.
+    const cv::Point2d reported =
+        model.reportedAt(part->uv_C.x, part->uv_C.y, inst->angle_deg * CV_PI / 180, inst->scale);
+    const Eigen::Vector2d p_vis_C = calib.pixelToVis({reported.x, reported.y});
     try {
         out.teaching = teachGraspStyle(calib, pt_rob, p_vis_C, theta_teach, inst->scale);
     } catch (const std::invalid_argument& e) {

@@ -66,6 +66,42 @@ class GripTeacherTest : public QObject {
         QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
     }
 
+    // A disc with an off-centre hole: its outline is a circle, so its instances are reported at
+    // the circle's centre, not at C (ShapeModel::reportedOrigin). Gs_m is taught relative to the
+    // same point, so the grip still puts the tool back on pt.rob.
+    void nearRoundPart_taughtGripReproducesHere() {
+        auto disc = std::make_shared<PartShape>();
+        disc->name = "DISC";
+        for (int k = 0; k < 72; ++k)
+            disc->outline.push_back({15 * std::cos(k * CV_PI / 36), 15 * std::sin(k * CV_PI / 36)});
+        Polygon2d hole;
+        for (int k = 0; k < 24; ++k)
+            hole.push_back({7 + 3 * std::cos(-k * CV_PI / 12), 3 * std::sin(-k * CV_PI / 12)});
+        disc->holes.push_back(hole);
+        auto render = [&](const PlanarPose& pose) {
+            Scene scene;
+            scene.table_z = cell().table_z;
+            scene.addPart(disc, pose);
+            return SceneRenderer(cell().camera, cell().render).render(scene);
+        };
+        const ShapeModel model = ShapeModel::train("DISC", render({450, 0, 0}));
+        QVERIFY(model.reportedOrigin() != cv::Point2d(0, 0));
+        const PlanarPose pose{420, 25, 50};
+        const Location X_base_part =
+            Location::trans(pose.x, pose.y, cell().table_z, pose.theta_deg);
+        const Location pt_rob = X_base_part * Location::trans(3, -9, 2, 0, 180, 20);
+        const TaughtGrip t =
+            teachGrip(render(pose), cv::Mat(), cell().calib, model, pt_rob, gripper());
+        const Eigen::Vector2d uv(t.instance.u, t.instance.v);
+        const Location X_vis_obj = instanceObjectFrame(
+            t.grip.gs, cell().calib.pixelToVis(uv),
+            cell().calib.pixelAngleToVisDeg(uv, t.instance.angle_deg), t.instance.scale);
+        const Location X_base_tool =
+            graspToolInBase(cell().calib.X_base_vis(), X_vis_obj, t.grip.gs);
+        const double err = (X_base_tool.translation() - pt_rob.translation()).norm();
+        QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
+    }
+
     void noPartUnderTheTool_isTheOperatorsError() {
         const TaughtClass& lig = cell().taught("LIG");
         Scene scene;
