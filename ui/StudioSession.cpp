@@ -616,8 +616,9 @@ bool StudioSession::teachGrip() {
         // The one rule of every route that teaches (picking/GripTeacher).
         const std::optional<Blob> blob = blobUnderTool(blobs, uv_G);
         if (!blob) throw std::runtime_error("VLOCATE found no part under the tool");
-        const Eigen::Vector2d uv_C(blob->uv_C.x, blob->uv_C.y);
-        const Eigen::Vector2d p_vis_C = calib_.pixelToVis(uv_C);
+        // vis.loc at the blob's C, moved as the model reports its instances (a near-round part at
+        // its outline's centre, ShapeModel::reportedOrigin), as picking/GripTeacher teaches.
+        cv::Point2d reported = blob->uv_C;
 
         // The recognition model: trained from this blob when the class is new (the image region
         // around it, other blobs blanked to the belt), else the stored one locating this part.
@@ -638,6 +639,8 @@ bool StudioSession::teachGrip() {
                     ss(cls) + "\"; choose its class or a new name");
             model_angle_vis = calib_.pixelAngleToVisDeg({inst->u, inst->v}, inst->angle_deg);
             model_scale = inst->scale;
+            reported = model.reportedAt(blob->uv_C.x, blob->uv_C.y, inst->angle_deg * CV_PI / 180,
+                                        inst->scale);
             trace << tr("    located as %1 (score %2) at u %3, v %4, angle %5 px-deg")
                          .arg(cls)
                          .arg(inst->score, 0, 'f', 2)
@@ -660,10 +663,13 @@ bool StudioSession::teachGrip() {
             model_json = model.toJson();
             const cv::Point2d o = model.trainedOrigin();
             model_angle_vis = calib_.pixelAngleToVisDeg({o.x, o.y}, model.trainedAngleDeg());
+            reported = o;
             trace << tr("    new class %1: model trained from this blob (symmetry %2)")
                          .arg(cls)
                          .arg(model.symmetryOrder());
         }
+        const Eigen::Vector2d uv_C(reported.x, reported.y);
+        const Eigen::Vector2d p_vis_C = calib_.pixelToVis(uv_C);
         // 6-7, 9-12: pt.vis, arr.pt, vis.loc, arr.c, grip.par, rot_rz, Gs_m.
         for (TeachStep st :
              {TeachStep::DecomposeC, TeachStep::Offsets, TeachStep::Height, TeachStep::Rotation})
