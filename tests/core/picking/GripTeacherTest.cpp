@@ -34,6 +34,16 @@ cv::Mat twoStrips(const PlanarPose& pose, Scene& scene) {
     scene.addPart(lig, {pose.x + 20, pose.y + 60, pose.theta_deg + 90});
     return SceneRenderer(cell().camera, cell().render).render(scene);
 }
+// How far from pt.rob the taught grip puts the tool when the part is located where it was taught
+// (run time's vis.loc : Gs_m on the taught instance), mm.
+double toolGapMm(const TaughtGrip& t, const Location& pt_rob) {
+    const Eigen::Vector2d uv(t.instance.u, t.instance.v);
+    const Location X_vis_obj = instanceObjectFrame(
+        t.grip.gs, cell().calib.pixelToVis(uv),
+        cell().calib.pixelAngleToVisDeg(uv, t.instance.angle_deg), t.instance.scale);
+    const Location X_base_tool = graspToolInBase(cell().calib.X_base_vis(), X_vis_obj, t.grip.gs);
+    return (X_base_tool.translation() - pt_rob.translation()).norm();
+}
 }  // namespace
 
 class GripTeacherTest : public QObject {
@@ -54,13 +64,7 @@ class GripTeacherTest : public QObject {
         QVERIFY2(t.clearance.clear, t.clearance.reason.c_str());
         QCOMPARE(t.grip.opening_mm, cell().description.gripper.opening_mm);
         QVERIFY(t.grip.pt_rob.isApprox(pt_rob));
-        const Eigen::Vector2d uv(t.instance.u, t.instance.v);
-        const Location X_vis_obj = instanceObjectFrame(
-            t.grip.gs, cell().calib.pixelToVis(uv),
-            cell().calib.pixelAngleToVisDeg(uv, t.instance.angle_deg), t.instance.scale);
-        const Location X_base_tool =
-            graspToolInBase(cell().calib.X_base_vis(), X_vis_obj, t.grip.gs);
-        const double err = (X_base_tool.translation() - pt_rob.translation()).norm();
+        const double err = toolGapMm(t, pt_rob);
         // vis.loc is taken at the blob's C, run time at the model's origin: they differ by ~0.01
         // px under even light, ~0.04 px (0.011 mm) under the sample cell's gradient and blur.
         QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
@@ -92,13 +96,7 @@ class GripTeacherTest : public QObject {
         const Location pt_rob = X_base_part * Location::trans(3, -9, 2, 0, 180, 20);
         const TaughtGrip t =
             teachGrip(render(pose), cv::Mat(), cell().calib, model, pt_rob, gripper());
-        const Eigen::Vector2d uv(t.instance.u, t.instance.v);
-        const Location X_vis_obj = instanceObjectFrame(
-            t.grip.gs, cell().calib.pixelToVis(uv),
-            cell().calib.pixelAngleToVisDeg(uv, t.instance.angle_deg), t.instance.scale);
-        const Location X_base_tool =
-            graspToolInBase(cell().calib.X_base_vis(), X_vis_obj, t.grip.gs);
-        const double err = (X_base_tool.translation() - pt_rob.translation()).norm();
+        const double err = toolGapMm(t, pt_rob);
         QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
     }
 
