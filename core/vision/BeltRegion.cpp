@@ -130,7 +130,8 @@ std::pair<int, int> threeClassThresholds(const cv::Mat& small) {
     }
     auto term = [&](int from, int to) {  // grey levels [from, to): n * mean^2
         const double n = count[to] - count[from];
-        return n > 0 ? std::pow(sum[to] - sum[from], 2) / n : 0.0;
+        const double s = sum[to] - sum[from];
+        return n > 0 ? s * s / n : 0.0;
     };
     double best = -1;
     std::pair<int, int> out{85, 170};

@@ -228,7 +228,7 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
                                     " image");
     Segmentation seg = segmenter.segment(grey, selection.roi);
     BlobAnalyzer analyzer(kMinPartArea);
-    std::vector<Blob> blobs = analyzer.analyze(seg);
+    const std::vector<Blob> blobs = analyzer.analyze(seg);
     if (blobs.empty())
         throw std::runtime_error(trainingName(name) +
                                  ": the training image holds no part (no foreground region "
@@ -246,12 +246,11 @@ ShapeModel ShapeModel::train(const std::string& name, const cv::Mat& image,
         other_side = segmenter.withPolarity(-seg.polarity);
         Segmentation other = other_side->segment(grey, selection.roi);
         BlobAnalyzer other_analyzer(kMinPartArea);
-        std::vector<Blob> other_blobs = other_analyzer.analyze(other);
+        const std::vector<Blob> other_blobs = other_analyzer.analyze(other);
         if (other_blobs.empty()) throw;
         blob = selectTrainingBlob(name, other_blobs, other_analyzer.labels, selection);
         seg = std::move(other);
         analyzer = std::move(other_analyzer);
-        blobs = std::move(other_blobs);
     }
     const Segmenter& used = other_side ? *other_side : segmenter;
 
